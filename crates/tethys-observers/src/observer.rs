@@ -48,7 +48,8 @@ pub trait Observer<const N: usize> {
     /// # Errors
     ///
     /// A typed error for a non-positive or non-finite `ts`, non-finite input, or a failure of the
-    /// nominal model.
+    /// nominal model. Implementations should then leave their state unchanged, as [`NoObserver`]
+    /// and `Hostdo` do.
     fn update(&mut self, measured: &JointState<N>, tau: &Vector<N>, ts: f64) -> Result<(), Error>;
 
     /// The current state estimate `(x̂1, x̂2)`.
@@ -116,3 +117,6 @@ impl<const N: usize> Observer<N> for NoObserver<N> {
         self.last
     }
 }
+
+#[cfg(test)]
+mod tests;
