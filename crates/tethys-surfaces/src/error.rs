@@ -15,3 +15,24 @@ pub enum Error {
         rule: &'static str,
     },
 }
+
+impl From<Error> for tethys_core::Error {
+    fn from(e: Error) -> Self {
+        match e {
+            Error::InvalidParameter { name, value, rule } => tethys_core::Error::InvalidParameter {
+                name,
+                value,
+                reason: rule,
+            },
+        }
+    }
+}
+
+/// `value` if it is positive and finite, an [`Error::InvalidParameter`] named `name` otherwise.
+pub(crate) fn check_positive(name: &'static str, value: f64) -> Result<f64, Error> {
+    tethys_core::Error::check_positive(name, value).map_err(|_| Error::InvalidParameter {
+        name,
+        value,
+        rule: "must be positive and finite",
+    })
+}

@@ -1,0 +1,140 @@
+//! The [`ReachingLaw`] trait and the exponential reaching law `k s + (γ + η) sgn(s)` of the
+//! baselines (A2), (A3) and (A6).
+
+use crate::Error;
+use crate::error::{check_non_negative, check_positive};
+use tethys_core::{Vector, sign_vec};
+
+/// The reaching part of a sliding-mode law, in acceleration units: the controller applies
+/// `τ_re = −M0(q) a_re(s)`.
+///
+/// A law may have memory (integrals, adaptive gains). The controller calls
+/// [`acceleration`](ReachingLaw::acceleration) with the current states, and only then
+/// [`advance`](ReachingLaw::advance), which moves the states one forward-Euler step of `Ts` using
+/// `s_k` (NOTES 21).
+///
+/// # Example
+///
+/// A linear reaching law `a_re = 3 s`, stateless:
+///
+/// ```
+/// use tethys_controllers::ReachingLaw;
+/// use tethys_core::Vector;
+///
+/// struct Proportional;
+/// impl<const N: usize> ReachingLaw<N> for Proportional {
+///     fn acceleration(&self, s: &Vector<N>) -> Vector<N> {
+///         3.0 * s
+///     }
+/// }
+///
+/// let a = ReachingLaw::<2>::acceleration(&Proportional, &Vector::<2>::new(1.0, -2.0));
+/// assert_eq!(a, Vector::<2>::new(3.0, -6.0));
+/// ```
+pub trait ReachingLaw<const N: usize> {
+    /// The reaching acceleration `a_re(s_k)` from the current states, rad/s².
+    fn acceleration(&self, s: &Vector<N>) -> Vector<N>;
+
+    /// Advances the law's states by one forward-Euler step of `ts` (> 0) using `s_k`.
+    ///
+    /// `clipped[i]` is `+1` where the torque of joint `i` was clipped at its upper limit, `−1` at
+    /// its lower limit and `0` where it was not, so that a law with integrals can stop them from
+    /// winding up. Default: stateless.
+    fn advance(&mut self, s: &Vector<N>, ts: f64, clipped: &Vector<N>) {
+        let _ = (s, ts, clipped);
+    }
+
+    /// Clears the states back to their initial values. Default: stateless.
+    fn reset(&mut self) {}
+
+    /// The adaptive gains `(α, β)` as used by the next [`acceleration`](Self::acceleration), where
+    /// the law has them. Default: none.
+    fn adaptive_gains(&self) -> Option<(Vector<N>, Vector<N>)> {
+        None
+    }
+
+    /// Whether a controller built on this law subtracts the observer's `Δ̂` by default.
+    /// Default: no (the baselines of Appendix B).
+    fn compensates_disturbance_by_default(&self) -> bool {
+        false
+    }
+}
+
+/// The gains of the exponential reaching law `k s + (γ + η) sgn(s)` of (A2), (A3) and (A6).
+///
+/// Table 1 names them differently per controller (`k'0, k''0, k0`, …); all three baselines use
+/// the same values (NOTES 10), [`ReachingParams::paper`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReachingParams {
+    /// The proportional gain `k`, 1/s. Non-negative.
+    pub k: f64,
+    /// `γ`, the assumed bound of the lumped disturbance, rad/s². Non-negative.
+    pub gamma: f64,
+    /// `η`, the reaching margin, rad/s². Positive: it is what makes `s` reach zero in finite time
+    /// when `γ` bounds the disturbance.
+    pub eta: f64,
+}
+
+impl ReachingParams {
+    /// Table 1 and NOTES 10: `k = 20`, `γ = 2`, `η = 0.1`.
+    #[must_use]
+    pub fn paper() -> Self {
+        Self {
+            k: 20.0,
+            gamma: 2.0,
+            eta: 0.1,
+        }
+    }
+}
+
+/// The exponential reaching law `a_re = k s + (γ + η) sgn(s)`, with `sgn(0) = 0`. Stateless.
+///
+/// ```
+/// use tethys_controllers::{ExponentialReaching, ReachingLaw, ReachingParams};
+/// use tethys_core::Vector;
+///
+/// let law = ExponentialReaching::new(ReachingParams::paper())?;
+/// let a = ReachingLaw::<2>::acceleration(&law, &Vector::<2>::new(0.1, 0.0));
+/// assert!((a - Vector::<2>::new(20.0 * 0.1 + 2.1, 0.0)).norm() < 1e-15);
+/// # Ok::<(), tethys_controllers::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExponentialReaching {
+    params: ReachingParams,
+}
+
+impl ExponentialReaching {
+    /// The law with validated gains.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] named `k` or `gamma` unless non-negative and finite, and named
+    /// `eta` unless positive and finite.
+    pub fn new(params: ReachingParams) -> Result<Self, Error> {
+        check_non_negative("k", params.k)?;
+        check_non_negative("gamma", params.gamma)?;
+        check_positive("eta", params.eta)?;
+        Ok(Self { params })
+    }
+
+    /// The law with [`ReachingParams::paper`].
+    #[must_use]
+    pub fn paper() -> Self {
+        Self {
+            params: ReachingParams::paper(),
+        }
+    }
+
+    /// The gains.
+    #[must_use]
+    pub fn params(&self) -> &ReachingParams {
+        &self.params
+    }
+}
+
+impl<const N: usize> ReachingLaw<N> for ExponentialReaching {
+    fn acceleration(&self, s: &Vector<N>) -> Vector<N> {
+        let p = &self.params;
+        p.k * s + (p.gamma + p.eta) * sign_vec(s)
+    }
+}

@@ -1,0 +1,119 @@
+//! Classical fourth-order Runge–Kutta for the true plant with the torque held (NOTES 20).
+
+use crate::disturbance::Disturbance;
+use tethys_core::{JointState, Vector};
+use tethys_plant::Dynamics;
+
+/// One classical RK4 step of `h` from `(t, x)` for eq. (1) with `τ` held (zero-order hold) and
+/// `τ_edis` evaluated at the stage times and stage states:
+///
+/// - `ẋ = F(t, x) = (q̇, fd(q, q̇, τ + τ_edis(t, x)))`, `fd` = [`Dynamics::forward_dynamics`];
+/// - `k1 = F(t, x)`, `k2 = F(t + h/2, x + h/2·k1)`, `k3 = F(t + h/2, x + h/2·k2)`,
+///   `k4 = F(t + h, x + h·k3)`;
+/// - `x⁺ = x + h/6·(k1 + 2k2 + 2k3 + k4)`.
+///
+/// The stage times are computed exactly as `t`, `t + 0.5·h`, `t + 0.5·h` and `t + h`.
+///
+/// # Errors
+///
+/// The plant's error if a stage's forward dynamics fails (for example on a non-finite stage
+/// state).
+///
+/// ```
+/// use tethys_core::{JointState, Matrix, Vector};
+/// use tethys_plant::Dynamics;
+/// use tethys_sim::{NoDisturbance, rk4_step};
+///
+/// struct UnitMass;
+/// impl Dynamics<1> for UnitMass {
+///     fn mass_matrix(&self, _q: &Vector<1>) -> Matrix<1> { Matrix::<1>::identity() }
+///     fn coriolis_matrix(&self, _q: &Vector<1>, _qd: &Vector<1>) -> Matrix<1> { Matrix::<1>::zeros() }
+///     fn gravity(&self, _q: &Vector<1>) -> Vector<1> { Vector::<1>::zeros() }
+/// }
+/// // Constant unit force from rest: q = t²/2, exact for RK4.
+/// let x = rk4_step(&UnitMass, &NoDisturbance, 0.0, &JointState::zeros(), &Vector::<1>::new(1.0), 0.5).unwrap();
+/// assert!((x.q[0] - 0.125).abs() < 1e-15);
+/// assert!((x.qd[0] - 0.5).abs() < 1e-15);
+/// ```
+pub fn rk4_step<const N: usize, P, D>(
+    plant: &P,
+    disturbance: &D,
+    t: f64,
+    x: &JointState<N>,
+    tau: &Vector<N>,
+    h: f64,
+) -> Result<JointState<N>, tethys_plant::Error>
+where
+    P: Dynamics<N> + ?Sized,
+    D: Disturbance<N> + ?Sized,
+{
+    let a1 = acceleration(plant, disturbance, t, x, tau).map_err(|e| e.source)?;
+    rk4_step_from(plant, disturbance, t, x, tau, h, &a1).map_err(|e| e.source)
+}
+
+/// A failed stage: the plant's error, and whether the stage's input was finite (if not, the run
+/// has diverged rather than failed).
+#[derive(Debug)]
+pub(crate) struct StageFailure {
+    pub(crate) source: tethys_plant::Error,
+    pub(crate) finite_input: bool,
+}
+
+/// `q̈ = fd(q, q̇, τ + τ_edis(t, x))`.
+pub(crate) fn acceleration<const N: usize, P, D>(
+    plant: &P,
+    disturbance: &D,
+    t: f64,
+    x: &JointState<N>,
+    tau: &Vector<N>,
+) -> Result<Vector<N>, StageFailure>
+where
+    P: Dynamics<N> + ?Sized,
+    D: Disturbance<N> + ?Sized,
+{
+    let total = tau + disturbance.torque(t, x);
+    plant
+        .forward_dynamics(&x.q, &x.qd, &total)
+        .map_err(|source| StageFailure {
+            source,
+            finite_input: x.is_finite() && total.iter().all(|v| v.is_finite()),
+        })
+}
+
+/// The RK4 step with the first-stage acceleration `a1 = fd(x, τ + τ_edis(t, x))` given (the loop
+/// already computed it for the record of `Δ_true`).
+pub(crate) fn rk4_step_from<const N: usize, P, D>(
+    plant: &P,
+    disturbance: &D,
+    t: f64,
+    x: &JointState<N>,
+    tau: &Vector<N>,
+    h: f64,
+    a1: &Vector<N>,
+) -> Result<JointState<N>, StageFailure>
+where
+    P: Dynamics<N> + ?Sized,
+    D: Disturbance<N> + ?Sized,
+{
+    let half = 0.5 * h;
+    let t_mid = t + half;
+    let v1 = x.qd;
+
+    let x2 = JointState::new(x.q + v1 * half, x.qd + a1 * half);
+    let a2 = acceleration(plant, disturbance, t_mid, &x2, tau)?;
+    let v2 = x2.qd;
+
+    let x3 = JointState::new(x.q + v2 * half, x.qd + a2 * half);
+    let a3 = acceleration(plant, disturbance, t_mid, &x3, tau)?;
+    let v3 = x3.qd;
+
+    let x4 = JointState::new(x.q + v3 * h, x.qd + a3 * h);
+    let a4 = acceleration(plant, disturbance, t + h, &x4, tau)?;
+    let v4 = x4.qd;
+
+    let sixth = h / 6.0;
+    Ok(JointState::new(
+        x.q + (v1 + (v2 + v3) * 2.0 + v4) * sixth,
+        x.qd + (a1 + (a2 + a3) * 2.0 + a4) * sixth,
+    ))
+}

@@ -1,0 +1,10 @@
+//! Integration tests of the closed loop, with small mock components (see `mocks`).
+
+mod determinism;
+mod divergence;
+mod dtrue;
+mod mocks;
+mod order;
+mod paper;
+mod recording;
+mod rk4;

@@ -1,0 +1,227 @@
+//! The terminal surfaces: NSM (A3) and NFTSM (6), which share the velocity term `σ ė^[l/p]`.
+
+use crate::{Error, Exponent, SlidingSurface};
+use tethys_core::math::abs_pow_vec;
+use tethys_core::{TrackingError, Vector, sig_vec};
+
+/// The velocity term `σ ė^[r]` shared by both terminal surfaces, with `1 < r < 2`.
+///
+/// Its time derivative is `σ r |ė|^{r−1} ë`; the acceleration that cancels a drift `ė` is
+/// `−ė^[2−r] / (σ r)`. Both exponents `r − 1` and `2 − r` are positive, so every term is finite
+/// for finite `ė` (`|ė|^{r−1}` is 0 at `ė = 0`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct VelocityTerm {
+    sigma: f64,
+    exponent: Exponent,
+    /// `1 / (σ r) = p / (σ l)`.
+    inverse_gain: f64,
+}
+
+impl VelocityTerm {
+    fn new(name: &'static str, sigma: f64, exponent: Exponent) -> Result<Self, Error> {
+        let sigma = crate::check_positive(name, sigma)?;
+        Ok(Self::unchecked(sigma, exponent))
+    }
+
+    fn unchecked(sigma: f64, exponent: Exponent) -> Self {
+        Self {
+            sigma,
+            exponent,
+            inverse_gain: 1.0 / (sigma * exponent.ratio()),
+        }
+    }
+
+    /// `σ ė^[r]`.
+    fn value<const N: usize>(&self, ed: &Vector<N>) -> Vector<N> {
+        self.sigma * sig_vec(ed, self.exponent.ratio())
+    }
+
+    /// `σ r |ė|^{r−1}`, the diagonal of `P` in eq. (13).
+    fn gain<const N: usize>(&self, ed: &Vector<N>) -> Vector<N> {
+        (self.sigma * self.exponent.ratio()) * abs_pow_vec(ed, self.exponent.minus_one())
+    }
+
+    /// `−(p / (σ l)) ė^[2−r]`: the acceleration for which `d/dt(σ ė^[r]) = −ė`.
+    fn drift_cancelling<const N: usize>(&self, ed: &Vector<N>) -> Vector<N> {
+        -self.inverse_gain * sig_vec(ed, self.exponent.two_minus())
+    }
+}
+
+/// The nonsingular terminal sliding (NSM) surface `s = e + σ'0 ė^[l'/p']` of Controller 2,
+/// Appendix B (A3), with `1 < l'/p' < 2`.
+///
+/// - `gain = σ'0 (l'/p') |ė|^{l'/p' − 1}`;
+/// - `ë_eq = −(p' / (σ'0 l')) ė^[2 − l'/p']`.
+///
+/// The printed (A3) has the coefficient `(p'/σ'0) l'`; the one that makes `ṡ = 0` is
+/// `p'/(σ'0 l')` (NOTES 9).
+///
+/// ```
+/// use tethys_core::{TrackingError, Vector};
+/// use tethys_surfaces::{Exponent, Nsm, SlidingSurface};
+///
+/// let surface = Nsm::new(1.0, Exponent::paper()).unwrap();
+/// let err = TrackingError::new(Vector::<1>::new(-1.0), Vector::<1>::new(1.0));
+/// let v = surface.evaluate(&err);
+/// assert!(v.s[0].abs() < 1e-15);
+/// assert!((v.gain[0] - 9.0 / 7.0).abs() < 1e-15);
+/// assert!((v.equivalent_acceleration[0] + 7.0 / 9.0).abs() < 1e-15);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Nsm {
+    velocity: VelocityTerm,
+}
+
+impl Nsm {
+    /// The surface `s = e + σ'0 ė^[l'/p']`.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] named `sigma` unless `σ'0` is positive and finite. The exponent
+    /// is valid by construction (see [`Exponent`]).
+    pub fn new(sigma: f64, exponent: Exponent) -> Result<Self, Error> {
+        Ok(Self {
+            velocity: VelocityTerm::new("sigma", sigma, exponent)?,
+        })
+    }
+
+    /// Table 1: `σ'0 = 1`, `l'/p' = 9/7` (NOTES 8).
+    #[must_use]
+    pub fn paper() -> Self {
+        Self {
+            velocity: VelocityTerm::unchecked(1.0, Exponent::paper()),
+        }
+    }
+
+    /// The coefficient `σ'0` of the velocity term.
+    #[must_use]
+    pub fn sigma(&self) -> f64 {
+        self.velocity.sigma
+    }
+
+    /// The exponent `l'/p'`.
+    #[must_use]
+    pub fn exponent(&self) -> Exponent {
+        self.velocity.exponent
+    }
+}
+
+impl<const N: usize> SlidingSurface<N> for Nsm {
+    fn value(&self, err: &TrackingError<N>) -> Vector<N> {
+        err.e + self.velocity.value(&err.ed)
+    }
+
+    fn gain(&self, err: &TrackingError<N>) -> Vector<N> {
+        self.velocity.gain(&err.ed)
+    }
+
+    fn equivalent_acceleration(&self, err: &TrackingError<N>) -> Vector<N> {
+        self.velocity.drift_cancelling(&err.ed)
+    }
+}
+
+/// The nonsingular fast terminal sliding (NFTSM) surface of eq. (6),
+/// `s = e + σ1 e^[φ] + σ2 ė^[l/p]`, with `1 < l/p < 2` and `φ > l/p`. Controller 3 (A4)–(A6) and
+/// the proposed controller (8) use it.
+///
+/// - `gain = σ2 (l/p) |ė|^{l/p − 1}`, the diagonal of `P` in eq. (13);
+/// - `ë_eq = −(1/σ2)(p/l) (ė^[2 − l/p] + σ1 φ |e|^{φ−1} ė^[2 − l/p])`, the bracket of eq. (8) and
+///   (A5).
+///
+/// Both `φ − 1` and `l/p − 1` are positive, so no term is singular (Section 3.2).
+///
+/// ```
+/// use tethys_core::{TrackingError, Vector};
+/// use tethys_surfaces::{Nftsm, SlidingSurface};
+///
+/// let surface = Nftsm::paper(); // σ1 = σ2 = 1, φ = 1.3, l/p = 9/7
+/// let err = TrackingError::new(Vector::<2>::new(0.1, 0.0), Vector::<2>::new(0.0, 0.0));
+/// let v = surface.evaluate(&err);
+/// assert!((v.s[0] - (0.1 + 0.1f64.powf(1.3))).abs() < 1e-15);
+/// assert_eq!(v.gain, Vector::<2>::zeros()); // P vanishes at ė = 0 (NOTES 17)
+/// assert_eq!(v.equivalent_acceleration, Vector::<2>::zeros());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Nftsm {
+    sigma1: f64,
+    phi: f64,
+    velocity: VelocityTerm,
+}
+
+impl Nftsm {
+    /// The surface `s = e + σ1 e^[φ] + σ2 ė^[l/p]` of eq. (6).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] named `sigma1` or `sigma2` unless the coefficient is positive
+    /// and finite, and named `phi` unless `φ` is finite and `φ > l/p` (Section 3.2, NOTES 8).
+    pub fn new(sigma1: f64, sigma2: f64, phi: f64, exponent: Exponent) -> Result<Self, Error> {
+        let sigma1 = crate::check_positive("sigma1", sigma1)?;
+        let velocity = VelocityTerm::new("sigma2", sigma2, exponent)?;
+        if !(phi.is_finite() && phi > exponent.ratio()) {
+            return Err(Error::InvalidParameter {
+                name: "phi",
+                value: phi,
+                rule: "must be finite and exceed l/p (Section 3.2 requires phi > l/p)",
+            });
+        }
+        Ok(Self {
+            sigma1,
+            phi,
+            velocity,
+        })
+    }
+
+    /// Table 1: `σ1 = σ2 = 1`, `φ = 1.3`, `l/p = 9/7` (NOTES 8).
+    #[must_use]
+    pub fn paper() -> Self {
+        Self {
+            sigma1: 1.0,
+            phi: 1.3,
+            velocity: VelocityTerm::unchecked(1.0, Exponent::paper()),
+        }
+    }
+
+    /// The coefficient `σ1` of the position term `e^[φ]`.
+    #[must_use]
+    pub fn sigma1(&self) -> f64 {
+        self.sigma1
+    }
+
+    /// The coefficient `σ2` of the velocity term `ė^[l/p]`.
+    #[must_use]
+    pub fn sigma2(&self) -> f64 {
+        self.velocity.sigma
+    }
+
+    /// The exponent `φ` of the position term, `φ > l/p`.
+    #[must_use]
+    pub fn phi(&self) -> f64 {
+        self.phi
+    }
+
+    /// The exponent `l/p`.
+    #[must_use]
+    pub fn exponent(&self) -> Exponent {
+        self.velocity.exponent
+    }
+}
+
+impl<const N: usize> SlidingSurface<N> for Nftsm {
+    fn value(&self, err: &TrackingError<N>) -> Vector<N> {
+        err.e + self.sigma1 * sig_vec(&err.e, self.phi) + self.velocity.value(&err.ed)
+    }
+
+    fn gain(&self, err: &TrackingError<N>) -> Vector<N> {
+        self.velocity.gain(&err.ed)
+    }
+
+    fn equivalent_acceleration(&self, err: &TrackingError<N>) -> Vector<N> {
+        // d/dt(e + σ1 e^[φ]) = (1 + σ1 φ |e|^{φ−1}) ⊙ ė.
+        let position_slope =
+            abs_pow_vec(&err.e, self.phi - 1.0).map(|a| 1.0 + self.sigma1 * self.phi * a);
+        self.velocity
+            .drift_cancelling(&err.ed)
+            .component_mul(&position_slope)
+    }
+}
