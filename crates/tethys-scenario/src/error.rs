@@ -1,0 +1,298 @@
+//! [`ScenarioError`]: every way a scenario can be rejected, each with the key path and, where the
+//! scenario came from a file, the line and column, so that the one-line message says what to fix
+//! and where.
+
+use core::fmt::Write as _;
+
+/// Why a scenario could not be parsed, validated, overridden or run.
+///
+/// `Display` gives one line, starting with `line L, column C:` when the position is known.
+/// Paths are written as in [`Scenario::with_override`](crate::Scenario::with_override), for
+/// example `controllers[1].surface.lp` (indices from 0).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ScenarioError {
+    /// The text is not valid TOML.
+    #[error("line {line}, column {column}: invalid TOML: {message}")]
+    Syntax {
+        /// Line of the offending character, from 1.
+        line: u32,
+        /// Column of the offending character, from 1 (in characters).
+        column: u32,
+        /// The TOML parser's description.
+        message: String,
+    },
+    /// A key that the schema does not know, for example a misspelling.
+    #[error("{}unknown key `{path}`{}{}", at(*.line, *.column), note(.reason.as_deref()), hint(.suggestion.as_deref(), .expected))]
+    UnknownKey {
+        /// Full path of the unknown key.
+        path: String,
+        /// Why the key is unknown there, when it is a valid key elsewhere (for example a
+        /// parameter of another controller kind).
+        reason: Option<String>,
+        /// Line of the key, from 1, when known.
+        line: Option<u32>,
+        /// Column of the key, from 1, when known.
+        column: Option<u32>,
+        /// The nearest valid key (full path), when one is close enough to be a likely typo.
+        suggestion: Option<String>,
+        /// The valid keys at that place.
+        expected: Vec<String>,
+    },
+    /// A string that is not one of the allowed choices, for example `kind = "smcc"`.
+    #[error("{}`{path}` = \"{value}\" is not a valid choice{}", at(*.line, *.column), hint(.suggestion.as_deref(), .expected))]
+    UnknownValue {
+        /// Full path of the key.
+        path: String,
+        /// The rejected value.
+        value: String,
+        /// Line of the value, from 1, when known.
+        line: Option<u32>,
+        /// Column of the value, from 1, when known.
+        column: Option<u32>,
+        /// The nearest valid choice, when one is close enough to be a likely typo.
+        suggestion: Option<String>,
+        /// The valid choices.
+        expected: Vec<String>,
+    },
+    /// A value of the wrong type, for example a string where a number is expected.
+    #[error("{}`{path}`: {message}", at(*.line, *.column))]
+    WrongType {
+        /// Full path of the key (empty for the document itself).
+        path: String,
+        /// Line of the value, from 1, when known.
+        line: Option<u32>,
+        /// Column of the value, from 1, when known.
+        column: Option<u32>,
+        /// What was found and what was expected.
+        message: String,
+    },
+    /// A required key or table is missing.
+    #[error("{}missing key `{path}`: {message}", at(*.line, *.column))]
+    MissingKey {
+        /// Full path of the missing key.
+        path: String,
+        /// Line of the enclosing table, from 1, when known.
+        line: Option<u32>,
+        /// Column of the enclosing table, from 1, when known.
+        column: Option<u32>,
+        /// What the key is for.
+        message: String,
+    },
+    /// A value outside its admissible range, or values that contradict each other.
+    #[error("{}`{path}`: {message}", at(*.line, *.column))]
+    Invalid {
+        /// Full path of the offending key.
+        path: String,
+        /// Line of the value, from 1, when known.
+        line: Option<u32>,
+        /// Column of the value, from 1, when known.
+        column: Option<u32>,
+        /// The rule that was broken (and the rejected value).
+        message: String,
+    },
+    /// [`Scenario::with_override`](crate::Scenario::with_override) was given a path that does
+    /// not name a numeric key of the scenario.
+    #[error("cannot override `{path}`: {message}")]
+    UnknownPath {
+        /// The path as given.
+        path: String,
+        /// Why it does not name a numeric key (with a suggestion where one is close).
+        message: String,
+    },
+    /// A controller index beyond the scenario's list.
+    #[error("no controller {index}: the scenario has {count} (indices from 0)")]
+    NoSuchController {
+        /// The requested index.
+        index: usize,
+        /// How many controllers the scenario has.
+        count: usize,
+    },
+    /// The simulation of one controller failed (for example a singular mass matrix).
+    #[error("controller `{controller}`: simulation failed: {message}")]
+    Simulation {
+        /// The controller's name.
+        controller: String,
+        /// The simulator's error.
+        message: String,
+    },
+    /// A scenario file could not be read.
+    #[error("cannot read `{file}`: {message}")]
+    Io {
+        /// The file.
+        file: String,
+        /// The operating system's error.
+        message: String,
+    },
+}
+
+impl ScenarioError {
+    /// The key path the error refers to, if any.
+    #[must_use]
+    pub fn path(&self) -> Option<&str> {
+        match self {
+            Self::UnknownKey { path, .. }
+            | Self::UnknownValue { path, .. }
+            | Self::WrongType { path, .. }
+            | Self::MissingKey { path, .. }
+            | Self::Invalid { path, .. }
+            | Self::UnknownPath { path, .. } => Some(path),
+            _ => None,
+        }
+    }
+
+    /// The `(line, column)` of the error in the scenario file, from 1, if known.
+    #[must_use]
+    pub fn position(&self) -> Option<(u32, u32)> {
+        match self {
+            Self::Syntax { line, column, .. } => Some((*line, *column)),
+            Self::UnknownKey { line, column, .. }
+            | Self::UnknownValue { line, column, .. }
+            | Self::WrongType { line, column, .. }
+            | Self::MissingKey { line, column, .. }
+            | Self::Invalid { line, column, .. } => line.zip(*column),
+            _ => None,
+        }
+    }
+
+    /// A validation error at `path`.
+    pub(crate) fn invalid(path: impl Into<String>, message: impl Into<String>) -> Self {
+        Self::Invalid {
+            path: path.into(),
+            line: None,
+            column: None,
+            message: message.into(),
+        }
+    }
+
+    /// A missing-key error at `path`.
+    pub(crate) fn missing(path: impl Into<String>, message: impl Into<String>) -> Self {
+        Self::MissingKey {
+            path: path.into(),
+            line: None,
+            column: None,
+            message: message.into(),
+        }
+    }
+
+    /// A range error from a constructor: `path: got value; rule`.
+    pub(crate) fn out_of_range(path: impl Into<String>, value: f64, rule: &str) -> Self {
+        Self::invalid(path, format!("got {value}; {rule}"))
+    }
+
+    /// Sets the position, if the variant carries one and it is not set yet.
+    pub(crate) fn with_position(mut self, pos: Option<(u32, u32)>) -> Self {
+        let Some((l, c)) = pos else { return self };
+        match &mut self {
+            Self::UnknownKey { line, column, .. }
+            | Self::UnknownValue { line, column, .. }
+            | Self::WrongType { line, column, .. }
+            | Self::MissingKey { line, column, .. }
+            | Self::Invalid { line, column, .. }
+                if line.is_none() =>
+            {
+                *line = Some(l);
+                *column = Some(c);
+            }
+            _ => {}
+        }
+        self
+    }
+
+    /// Clears the position (for errors found in generated text, where it means nothing).
+    pub(crate) fn without_position(mut self) -> Self {
+        match &mut self {
+            Self::UnknownKey { line, column, .. }
+            | Self::UnknownValue { line, column, .. }
+            | Self::WrongType { line, column, .. }
+            | Self::MissingKey { line, column, .. }
+            | Self::Invalid { line, column, .. } => {
+                *line = None;
+                *column = None;
+            }
+            _ => {}
+        }
+        self
+    }
+}
+
+/// `"line L, column C: "` or nothing.
+fn at(line: Option<u32>, column: Option<u32>) -> String {
+    match (line, column) {
+        (Some(l), Some(c)) => format!("line {l}, column {c}: "),
+        _ => String::new(),
+    }
+}
+
+/// `" (reason)"` or nothing.
+fn note(reason: Option<&str>) -> String {
+    reason.map_or_else(String::new, |r| format!(" ({r})"))
+}
+
+/// `", did you mean `x`?"`, or the list of valid choices.
+fn hint(suggestion: Option<&str>, expected: &[String]) -> String {
+    if let Some(s) = suggestion {
+        return format!(", did you mean `{s}`?");
+    }
+    if expected.is_empty() {
+        return String::new();
+    }
+    let mut out = String::from(" (expected one of: ");
+    for (i, e) in expected.iter().enumerate() {
+        if i > 0 {
+            out.push_str(", ");
+        }
+        let _ = write!(out, "`{e}`");
+    }
+    out.push(')');
+    out
+}
+
+/// The optimal-string-alignment edit distance (Levenshtein plus adjacent transpositions).
+pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let width = b.len() + 1;
+    let mut d = vec![0usize; (a.len() + 1) * width];
+    for (i, cell) in d.iter_mut().step_by(width).enumerate() {
+        *cell = i;
+    }
+    for (j, cell) in d.iter_mut().take(width).enumerate() {
+        *cell = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let mut best = (d[(i - 1) * width + j] + 1)
+                .min(d[i * width + j - 1] + 1)
+                .min(d[(i - 1) * width + j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                best = best.min(d[(i - 2) * width + j - 2] + 1);
+            }
+            d[i * width + j] = best;
+        }
+    }
+    d[a.len() * width + b.len()]
+}
+
+/// The candidate nearest to `word`, if it is close enough to be a plausible typo: at most one
+/// edit per three characters (at least one edit), or equal ignoring case.
+pub(crate) fn suggest<'a>(
+    word: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<String> {
+    let lower = word.to_lowercase().replace('-', "_");
+    let mut best: Option<(usize, &str)> = None;
+    for c in candidates {
+        let d = edit_distance(&lower, &c.to_lowercase().replace('-', "_"));
+        if best.is_none_or(|(bd, _)| d < bd) {
+            best = Some((d, c));
+        }
+    }
+    let (d, c) = best?;
+    let limit = (word.chars().count().max(c.chars().count()) / 3).max(1);
+    (d <= limit).then(|| c.to_owned())
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,85 @@
+//! Scenario files for Tethys: a TOML description of a full experiment on the paper's 2-DOF
+//! underwater arm (Section 4, Table 1), its validation with errors a user can act on, and the
+//! code that turns a scenario into runnable closed loops.
+//!
+//! A scenario names the true plant, the nominal model the controllers believe in (the true one,
+//! factors on it, or its own parameters), the HOSTDO, the controllers to compare, the reference,
+//! the external disturbance, the sensor, the timing (T, Ts, RK4 substeps) and the initial
+//! state. Every parameter has Table 1's value as its default, and `docs/scenarios.md` documents
+//! every key. [`Scenario::paper`] is the reproduction scenario of NOTES 22, and
+//! `scenarios/paper.toml` reads back to exactly that value. The `tethys` command line and
+//! `cargo xtask repro` build all their runs here, so this is the single place where scenarios
+//! become loops.
+//!
+//! The key design decision is that **validation is construction**: [`Scenario::validate`]
+//! builds every component with its own constructor (surfaces, reaching laws, HOSTDO gains, plant
+//! parameters, signals, sensor, [`SimConfig`](tethys_sim::SimConfig)) and reports the typed error
+//! against the scenario key it came from, with the line and column when the scenario came from
+//! a file. Overrides for sweeps ([`Scenario::with_override`]) edit the TOML value tree and read
+//! it back, so an overridden scenario passes the very same checks. Runs are statically typed:
+//! the plant model × nominal model × observer × controller family select concrete types through
+//! a chain of small generic functions, and each loop is monomorphic.
+//!
+//! The metrics of eq. (32) are computed over every controller sample, with a steady-state
+//! window that starts at `metrics.transient` (2 s by default).
+//!
+//! # Example
+//!
+//! ```
+//! use tethys_scenario::{run_all_with, RunOptions, Scenario, ScenarioError};
+//!
+//! let text = r#"
+//!     [timing]
+//!     t_end = 20.0
+//!     ts = 0.01
+//!
+//!     [reference]
+//!     kind = "paper"
+//!
+//!     [disturbance]
+//!     kind = "paper"
+//!
+//!     [[controllers]]
+//!     kind = "nftsm"
+//!
+//!     [[controllers]]
+//!     kind = "cnft-asta"
+//! "#;
+//! let scenario = Scenario::from_toml_str(text)?;
+//! assert_eq!(scenario.controller_names(), ["nftsm", "cnft-asta"]);
+//! assert!(scenario.controllers[1].compensate); // the proposed controller uses the HOSTDO
+//!
+//! // A short run for the example: T = 0.2 s, metrics only.
+//! let short = scenario.with_override("timing.t_end", 0.2)?;
+//! let runs = run_all_with(&short, &RunOptions::metrics_only())?;
+//! assert_eq!(runs.len(), 2);
+//! assert!(runs.iter().all(|r| r.outcome.is_completed() && r.metrics.samples == 20));
+//!
+//! // Errors say what to fix, and where.
+//! let err = Scenario::from_toml_str("[[contrllers]]\nkind = \"smc\"\n").unwrap_err();
+//! assert_eq!(
+//!     err.to_string(),
+//!     "line 1, column 3: unknown key `contrllers`, did you mean `controllers`?"
+//! );
+//! # Ok::<(), ScenarioError>(())
+//! ```
+#![deny(missing_docs)]
+
+mod build;
+mod error;
+pub mod examples;
+mod overrides;
+mod parse;
+mod path;
+mod raw;
+mod run;
+mod schema;
+
+pub use error::ScenarioError;
+pub use run::{RunOptions, RunOutput, run_all, run_all_with, run_controller, run_controller_with};
+pub use schema::{
+    AdaptationSpec, BetaPlacementSpec, CnftAstaSpec, ControlLaw, ControllerKind, ControllerSpec,
+    ExponentSpec, HostdoSpec, InitialSpec, JointValues, LimitsSpec, LinearSurfaceSpec, MetricsSpec,
+    NftsmSurfaceSpec, NoisySensorSpec, NominalSpec, NsmSurfaceSpec, ObserverOutput, ObserverSpec,
+    PlantModel, PlantSpec, ReachingSpec, Scenario, SensorSpec, Signal, SineTermSpec, TimingSpec,
+};

@@ -1,0 +1,316 @@
+//! Reading and writing scenario files: TOML text → [`Scenario`] with errors that carry the key
+//! path and the line and column, and [`Scenario`] → TOML text.
+
+use crate::error::{ScenarioError, suggest};
+use crate::path::{KeyPath, Segment};
+use crate::raw::RawScenario;
+use crate::schema::Scenario;
+use core::ops::Range;
+use std::path::Path;
+use toml::de::{DeTable, DeValue};
+
+impl Scenario {
+    /// Parses and validates a scenario file.
+    ///
+    /// # Errors
+    ///
+    /// [`ScenarioError::Syntax`] for invalid TOML, [`ScenarioError::UnknownKey`] (with the
+    /// nearest valid key), [`ScenarioError::UnknownValue`], [`ScenarioError::WrongType`] and
+    /// [`ScenarioError::MissingKey`] for schema violations, and [`ScenarioError::Invalid`] for
+    /// values out of range; each with the key path and the line and column.
+    pub fn from_toml_str(text: &str) -> Result<Self, ScenarioError> {
+        let tree = DeTable::parse(text).map_err(|e| syntax_error(text, &e))?;
+        let locate = |err: ScenarioError| {
+            let pos = err
+                .path()
+                .and_then(|p| KeyPath::parse(p).ok())
+                .and_then(|p| {
+                    let at_key = matches!(err, ScenarioError::UnknownKey { .. });
+                    locate(tree.get_ref(), &p, at_key)
+                })
+                .map(|span| line_col(text, span.start));
+            err.with_position(pos)
+        };
+        let raw: RawScenario =
+            toml::from_str(text).map_err(|e| serde_error(text, tree.get_ref(), &e))?;
+        let scenario = raw.resolve().map_err(locate)?;
+        scenario.validate().map_err(locate)?;
+        Ok(scenario)
+    }
+
+    /// Reads, parses and validates a scenario file.
+    ///
+    /// # Errors
+    ///
+    /// [`ScenarioError::Io`] if the file cannot be read, otherwise as
+    /// [`from_toml_str`](Self::from_toml_str).
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Self, ScenarioError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
+            file: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Self::from_toml_str(&text)
+    }
+
+    /// The scenario as a TOML document with every value written out (defaults included), which
+    /// [`from_toml_str`](Self::from_toml_str) reads back to an equal scenario.
+    #[must_use]
+    pub fn to_toml_string(&self) -> String {
+        let raw = RawScenario::from_scenario(self);
+        toml::to_string(&raw)
+            .unwrap_or_else(|e| format!("# this scenario could not be written as TOML: {e}\n"))
+    }
+
+    /// Parses the file form without validating the values (the common part of
+    /// [`from_toml_str`](Self::from_toml_str) and of overrides applied to a value tree).
+    pub(crate) fn from_value_tree(table: toml::Table) -> Result<Self, ScenarioError> {
+        use serde::Deserialize as _;
+        let raw = RawScenario::deserialize(toml::Value::Table(table))
+            .map_err(|e| classify(KeyPath::root(), e.message(), None))?;
+        let scenario = raw.resolve()?;
+        scenario.validate()?;
+        Ok(scenario)
+    }
+}
+
+/// Serializes as the file form (every value written out), so a scenario can be embedded in
+/// other documents (for example a JSON run summary).
+impl serde::Serialize for Scenario {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        RawScenario::from_scenario(self).serialize(serializer)
+    }
+}
+
+/// Deserializes the file form, then resolves and validates it (the error is the
+/// [`ScenarioError`] message, without a position).
+impl<'de> serde::Deserialize<'de> for Scenario {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let raw = RawScenario::deserialize(deserializer)?;
+        let scenario = raw.resolve().map_err(serde::de::Error::custom)?;
+        scenario.validate().map_err(serde::de::Error::custom)?;
+        Ok(scenario)
+    }
+}
+
+/// A TOML syntax error with its position.
+fn syntax_error(text: &str, e: &toml::de::Error) -> ScenarioError {
+    let (line, column) = e.span().map_or((1, 1), |s| line_col(text, s.start));
+    ScenarioError::Syntax {
+        line,
+        column,
+        message: first_line(e.message()),
+    }
+}
+
+/// A serde error (unknown key, wrong type, …) with its path and position.
+fn serde_error(text: &str, tree: &DeTable<'_>, e: &toml::de::Error) -> ScenarioError {
+    let span = e.span();
+    let path = span
+        .as_ref()
+        .map_or_else(KeyPath::root, |s| path_at(tree, s.start));
+    let pos = span.map(|s| line_col(text, s.start));
+    classify(path, e.message(), pos)
+}
+
+/// Turns serde's message into a typed error. `path` is where the error points: the key itself
+/// for unknown keys, the value for wrong types, the enclosing table for missing keys.
+fn classify(path: KeyPath, message: &str, pos: Option<(u32, u32)>) -> ScenarioError {
+    let (line, column) = pos.unzip();
+    let message = first_line(message);
+    if let Some(rest) = message.strip_prefix("unknown field ") {
+        let key = first_quoted(rest).unwrap_or_default();
+        let parent = parent_of(&path, &key);
+        let expected = quoted_after_expected(rest);
+        let suggestion =
+            suggest(&key, expected.iter().map(String::as_str)).map(|s| parent.key(&s).render());
+        return ScenarioError::UnknownKey {
+            path: parent.key(&key).render(),
+            reason: None,
+            line,
+            column,
+            suggestion,
+            expected,
+        };
+    }
+    if let Some(rest) = message.strip_prefix("unknown variant ") {
+        let value = first_quoted(rest).unwrap_or_default();
+        let expected = quoted_after_expected(rest);
+        let suggestion = suggest(&value, expected.iter().map(String::as_str));
+        return ScenarioError::UnknownValue {
+            path: path.render(),
+            value,
+            line,
+            column,
+            suggestion,
+            expected,
+        };
+    }
+    if let Some(rest) = message.strip_prefix("missing field ") {
+        let key = first_quoted(rest).unwrap_or_default();
+        return ScenarioError::MissingKey {
+            path: path.key(&key).render(),
+            line,
+            column,
+            message: "this key is required here".to_owned(),
+        };
+    }
+    ScenarioError::WrongType {
+        path: path.render(),
+        line,
+        column,
+        message: plain_types(&message),
+    }
+}
+
+/// The parent of `path` when its last key is `key` (the span of an unknown key points at the
+/// key itself), else `path`.
+fn parent_of(path: &KeyPath, key: &str) -> KeyPath {
+    match path.0.last() {
+        Some(Segment::Key(k)) if k == key => KeyPath(path.0[..path.0.len() - 1].to_vec()),
+        _ => path.clone(),
+    }
+}
+
+/// Rust type names in serde messages, in words.
+fn plain_types(message: &str) -> String {
+    message
+        .replace("expected f64", "expected a number")
+        .replace("expected u32", "expected a non-negative integer")
+        .replace("expected u64", "expected a non-negative integer")
+        .replace("expected usize", "expected a non-negative integer")
+        .replace("expected a boolean", "expected `true` or `false`")
+}
+
+fn first_line(message: &str) -> String {
+    message.lines().next().unwrap_or_default().trim().to_owned()
+}
+
+/// The first `…`-quoted word.
+fn first_quoted(s: &str) -> Option<String> {
+    let start = s.find('`')? + 1;
+    let len = s[start..].find('`')?;
+    Some(s[start..start + len].to_owned())
+}
+
+/// All `…`-quoted words after "expected".
+fn quoted_after_expected(s: &str) -> Vec<String> {
+    let Some(at) = s.find("expected") else {
+        return Vec::new();
+    };
+    s[at..]
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .map(str::to_owned)
+        .collect()
+}
+
+/// 1-based line and column (in characters) of byte `offset`.
+pub(crate) fn line_col(text: &str, offset: usize) -> (u32, u32) {
+    let offset = offset.min(text.len());
+    let before = text.get(..offset).unwrap_or(text);
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let column = before.get(line_start..).unwrap_or_default().chars().count() + 1;
+    let clamp = |n: usize| u32::try_from(n).unwrap_or(u32::MAX);
+    (clamp(line), clamp(column))
+}
+
+fn contains(span: &Range<usize>, offset: usize) -> bool {
+    span.start <= offset && offset < span.end.max(span.start + 1)
+}
+
+/// The path of the deepest key or value whose span contains `offset`.
+fn path_at(tree: &DeTable<'_>, offset: usize) -> KeyPath {
+    let mut path = KeyPath::root();
+    descend_table(tree, offset, &mut path);
+    path
+}
+
+fn descend_table(table: &DeTable<'_>, offset: usize, path: &mut KeyPath) -> bool {
+    for (k, v) in table.iter() {
+        if contains(&k.span(), offset) {
+            path.0.push(Segment::Key(k.get_ref().to_string()));
+            return true;
+        }
+        if contains(&v.span(), offset) || value_contains(v.get_ref(), offset) {
+            path.0.push(Segment::Key(k.get_ref().to_string()));
+            descend_value(v.get_ref(), offset, path);
+            return true;
+        }
+    }
+    false
+}
+
+fn descend_value(value: &DeValue<'_>, offset: usize, path: &mut KeyPath) -> bool {
+    match value {
+        DeValue::Table(t) => descend_table(t, offset, path),
+        DeValue::Array(a) => {
+            for (i, item) in a.iter().enumerate() {
+                if contains(&item.span(), offset) || value_contains(item.get_ref(), offset) {
+                    path.0.push(Segment::Index(i));
+                    descend_value(item.get_ref(), offset, path);
+                    return true;
+                }
+            }
+            false
+        }
+        _ => false,
+    }
+}
+
+/// Whether any key or value inside `value` covers `offset` (tables of arrays of tables are not
+/// contiguous in the text, so their own span is not enough).
+fn value_contains(value: &DeValue<'_>, offset: usize) -> bool {
+    match value {
+        DeValue::Table(t) => t.iter().any(|(k, v)| {
+            contains(&k.span(), offset)
+                || contains(&v.span(), offset)
+                || value_contains(v.get_ref(), offset)
+        }),
+        DeValue::Array(a) => a
+            .iter()
+            .any(|v| contains(&v.span(), offset) || value_contains(v.get_ref(), offset)),
+        _ => false,
+    }
+}
+
+/// The span of the value at `path` (of its key with `at_key`), or of the deepest part of it that
+/// exists in the file.
+fn locate(tree: &DeTable<'_>, path: &KeyPath, at_key: bool) -> Option<Range<usize>> {
+    let mut best: Option<Range<usize>> = None;
+    let mut current: Option<&DeValue<'_>> = None;
+    for segment in &path.0 {
+        let next = match (segment, current) {
+            (Segment::Key(key), None) => find_key(tree, key, at_key),
+            (Segment::Key(key), Some(DeValue::Table(t))) => find_key(t, key, at_key),
+            (Segment::Index(i), Some(DeValue::Array(a))) => a.get(*i).map(|v| (v.span(), v)),
+            _ => None,
+        };
+        let Some((span, value)) = next else { break };
+        best = Some(span);
+        current = Some(value.get_ref());
+    }
+    best
+}
+
+type Entry<'a, 'i> = (Range<usize>, &'a toml::Spanned<DeValue<'i>>);
+
+fn find_key<'a, 'i>(table: &'a DeTable<'i>, key: &str, at_key: bool) -> Option<Entry<'a, 'i>> {
+    table
+        .iter()
+        .find(|(k, _)| k.get_ref() == key)
+        .map(|(k, v)| {
+            // Point at the value for scalars, at the key for tables (their span may be the header).
+            let span = match v.get_ref() {
+                _ if at_key => k.span(),
+                DeValue::Table(_) | DeValue::Array(_) => k.span(),
+                _ => v.span(),
+            };
+            (span, v)
+        })
+}
+
+#[cfg(test)]
+mod tests;

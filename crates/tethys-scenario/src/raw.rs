@@ -1,0 +1,1103 @@
+//! The file layer: serde structures that mirror a scenario file key for key (every key optional,
+//! so that missing ones get our own messages), and the conversions between them and the resolved
+//! [`Scenario`] model.
+//!
+//! Tables that come in several kinds (`[[controllers]]`, `[reference]`, `[disturbance]`,
+//! `[sensor]`, `[observer]`) are read as one flat table holding the keys of every kind, and then
+//! checked against the keys of the kind given. This keeps serde's own error positions exact (no
+//! buffering of internally tagged enums) and lets us say "`k1` is not a parameter of `smc`".
+
+use crate::error::{ScenarioError, suggest};
+use crate::path::KeyPath;
+use crate::schema::{
+    AdaptationSpec, BetaPlacementSpec, CnftAstaSpec, ControlLaw, ControllerKind, ControllerSpec,
+    ExponentSpec, HostdoSpec, InitialSpec, JointValues, LimitsSpec, LinearSurfaceSpec, MetricsSpec,
+    NftsmSurfaceSpec, NoisySensorSpec, NominalSpec, NsmSurfaceSpec, ObserverOutput, ObserverSpec,
+    PlantSpec, ReachingSpec, Scenario, SensorSpec, Signal, SineTermSpec, TimingSpec,
+};
+use serde::de::{self, SeqAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+/// The default number of RK4 substeps per sample period (h = Ts/10, NOTES 20).
+pub(crate) const DEFAULT_SUBSTEPS: u32 = 10;
+/// The default number of sines in band-limited noise.
+pub(crate) const DEFAULT_NOISE_COMPONENTS: usize = 64;
+/// Relative tolerance for "Ts is a multiple of h".
+const MULTIPLE_TOLERANCE: f64 = 1e-9;
+
+// ---------------------------------------------------------------------------------------------
+// JointValues: a number or [j1, j2].
+
+impl Serialize for JointValues {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let [a, b] = self.0;
+        if a.to_bits() == b.to_bits() {
+            serializer.serialize_f64(a)
+        } else {
+            self.0.serialize(serializer)
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for JointValues {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = JointValues;
+            fn expecting(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                f.write_str("a number (both joints) or an array of two numbers [joint 1, joint 2]")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<JointValues, E> {
+                Ok(JointValues::both(v))
+            }
+            #[allow(clippy::cast_precision_loss)]
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<JointValues, E> {
+                Ok(JointValues::both(v as f64))
+            }
+            #[allow(clippy::cast_precision_loss)]
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<JointValues, E> {
+                Ok(JointValues::both(v as f64))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<JointValues, A::Error> {
+                let a: f64 = seq
+                    .next_element()?
+                    .ok_or_else(|| de::Error::invalid_length(0, &self))?;
+                let b: f64 = seq
+                    .next_element()?
+                    .ok_or_else(|| de::Error::invalid_length(1, &self))?;
+                if seq.next_element::<de::IgnoredAny>()?.is_some() {
+                    return Err(de::Error::invalid_length(3, &self));
+                }
+                Ok(JointValues([a, b]))
+            }
+        }
+        deserializer.deserialize_any(V)
+    }
+}
+
+/// Exactly two numbers `[j1, j2]` (serde's `[f64; 2]` ignores extra elements in TOML).
+pub(crate) fn exact_pair<'de, D: Deserializer<'de>>(deserializer: D) -> Result<[f64; 2], D::Error> {
+    struct V;
+    impl<'de> Visitor<'de> for V {
+        type Value = [f64; 2];
+        fn expecting(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+            f.write_str("an array of two numbers [joint 1, joint 2]")
+        }
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<[f64; 2], A::Error> {
+            let a: f64 = seq
+                .next_element()?
+                .ok_or_else(|| de::Error::invalid_length(0, &self))?;
+            let b: f64 = seq
+                .next_element()?
+                .ok_or_else(|| de::Error::invalid_length(1, &self))?;
+            if seq.next_element::<de::IgnoredAny>()?.is_some() {
+                return Err(de::Error::invalid_length(3, &self));
+            }
+            Ok([a, b])
+        }
+    }
+    deserializer.deserialize_seq(V)
+}
+
+// ---------------------------------------------------------------------------------------------
+// The raw tables.
+
+/// The whole file.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawScenario {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) name: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) description: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) plant: Option<PlantSpec>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) nominal: Option<NominalSpec>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) observer: Option<RawObserver>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) reference: Option<RawSignal>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) disturbance: Option<RawSignal>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) timing: Option<RawTiming>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) initial: Option<InitialSpec>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) limits: Option<RawLimits>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) sensor: Option<RawSensor>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) metrics: Option<MetricsSpec>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) controllers: Option<Vec<RawController>>,
+}
+
+/// Lists the keys of `$self` that are present, as `&'static str`.
+macro_rules! present_keys {
+    ($self:ident; $($field:ident => $key:literal),* $(,)?) => {{
+        let mut keys: Vec<&'static str> = Vec::new();
+        $( if $self.$field.is_some() { keys.push($key); } )*
+        keys
+    }};
+}
+
+/// `[observer]`.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawObserver {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) kind: Option<ObserverKind>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) zeta1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) zeta2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) zeta3: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) zeta4: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) output: Option<ObserverOutput>,
+}
+
+/// `kind` of `[observer]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub(crate) enum ObserverKind {
+    None,
+    Hostdo,
+}
+
+/// `[reference]`, `[disturbance]` and the entries of their `joints`.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawSignal {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) kind: Option<SignalKind>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) value: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) initial: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) target: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) time: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) offset: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) amplitude: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) omega: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) phase: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) rms: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) omega_cutoff: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) components: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) seed: Option<u64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) terms: Option<Vec<RawSineTerm>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) joints: Option<Vec<RawSignal>>,
+}
+
+/// `kind` of a signal.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub(crate) enum SignalKind {
+    Paper,
+    None,
+    Constant,
+    Step,
+    Sine,
+    Sines,
+    Noise,
+    PerJoint,
+}
+
+impl SignalKind {
+    fn as_str(self) -> &'static str {
+        match self {
+            Self::Paper => "paper",
+            Self::None => "none",
+            Self::Constant => "constant",
+            Self::Step => "step",
+            Self::Sine => "sine",
+            Self::Sines => "sines",
+            Self::Noise => "noise",
+            Self::PerJoint => "per-joint",
+        }
+    }
+
+    fn keys(self) -> &'static [&'static str] {
+        match self {
+            Self::Paper | Self::None => &[],
+            Self::Constant => &["value"],
+            Self::Step => &["initial", "target", "time"],
+            Self::Sine => &["offset", "amplitude", "omega", "phase"],
+            Self::Sines => &["offset", "terms"],
+            Self::Noise => &["rms", "omega_cutoff", "components", "seed"],
+            Self::PerJoint => &["joints"],
+        }
+    }
+}
+
+/// One entry of `terms`.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawSineTerm {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) amplitude: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) omega: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) phase: Option<JointValues>,
+}
+
+/// `[timing]`.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawTiming {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) t_end: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) ts: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) substeps: Option<u32>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) h: Option<f64>,
+}
+
+/// `[limits]`.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawLimits {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) torque: Option<JointValues>,
+}
+
+/// `[sensor]`.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawSensor {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) kind: Option<SensorKind>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) sigma_q: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) sigma_qd: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) seed: Option<u64>,
+}
+
+/// `kind` of `[sensor]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub(crate) enum SensorKind {
+    Perfect,
+    Noisy,
+}
+
+/// One `[[controllers]]` entry.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawController {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) kind: Option<ControllerKind>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) name: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) compensate: Option<bool>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) torque_limit: Option<JointValues>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) k: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) gamma: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) eta: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) k1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) k2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) omega1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) phi1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) alpha_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) r0: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) rho0: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) kappa: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) alpha0: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) beta0: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) adaptation: Option<AdaptationSpec>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) beta_placement: Option<BetaPlacementSpec>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) surface: Option<RawSurface>,
+}
+
+/// `surface` of a controller.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawSurface {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) sigma0: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) sigma: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) sigma1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) sigma2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) phi: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) lp: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) l: Option<u32>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) p: Option<u32>,
+}
+
+// ---------------------------------------------------------------------------------------------
+// Raw → resolved.
+
+/// Rejects keys that are present but do not belong to the kind `kind_name` (at `path`).
+fn check_kind_keys(
+    path: &KeyPath,
+    what: &str,
+    kind_name: &str,
+    present: &[&'static str],
+    allowed: &[&'static str],
+) -> Result<(), ScenarioError> {
+    let Some(key) = present.iter().find(|k| !allowed.contains(k)) else {
+        return Ok(());
+    };
+    let reason = if allowed.is_empty() {
+        format!("{what} `{kind_name}` takes no parameters")
+    } else {
+        format!("{what} `{kind_name}` has: {}", allowed.join(", "))
+    };
+    Err(ScenarioError::UnknownKey {
+        path: path.key(key).render(),
+        reason: Some(reason),
+        line: None,
+        column: None,
+        suggestion: suggest(key, allowed.iter().copied()).map(|s| path.key(&s).render()),
+        expected: Vec::new(),
+    })
+}
+
+fn require<T>(value: Option<T>, path: &KeyPath, key: &str, why: &str) -> Result<T, ScenarioError> {
+    value.ok_or_else(|| ScenarioError::missing(path.key(key).render(), why))
+}
+
+impl RawScenario {
+    /// Resolves defaults and alternatives into a [`Scenario`]. Ranges are not checked here
+    /// (see [`Scenario::validate`]).
+    pub(crate) fn resolve(self) -> Result<Scenario, ScenarioError> {
+        let root = KeyPath::root();
+        let controllers = self.controllers.ok_or_else(|| {
+            ScenarioError::missing(
+                "controllers",
+                "a scenario needs at least one `[[controllers]]` table",
+            )
+        })?;
+        let controllers = controllers
+            .into_iter()
+            .enumerate()
+            .map(|(i, c)| c.resolve(&root.key("controllers").index(i)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let reference = self
+            .reference
+            .ok_or_else(|| {
+                ScenarioError::missing(
+                    "reference",
+                    "the desired trajectory; for example `[reference]` with `kind = \"paper\"`",
+                )
+            })?
+            .resolve(&root.key("reference"), Role::Reference)?;
+        let disturbance = match self.disturbance {
+            Some(d) => d.resolve(&root.key("disturbance"), Role::Disturbance)?,
+            None => Signal::None,
+        };
+        let timing = self
+            .timing
+            .ok_or_else(|| {
+                ScenarioError::missing(
+                    "timing",
+                    "a `[timing]` table with `t_end` and `ts` (and `substeps` or `h`)",
+                )
+            })?
+            .resolve(&root.key("timing"))?;
+        Ok(Scenario {
+            name: self.name,
+            description: self.description,
+            plant: self.plant.unwrap_or_default(),
+            nominal: self.nominal.unwrap_or_default(),
+            observer: self
+                .observer
+                .unwrap_or_default()
+                .resolve(&root.key("observer"))?,
+            controllers,
+            reference,
+            disturbance,
+            timing,
+            initial: self.initial.unwrap_or_default(),
+            limits: LimitsSpec {
+                torque: self.limits.and_then(|l| l.torque),
+            },
+            sensor: self
+                .sensor
+                .unwrap_or_default()
+                .resolve(&root.key("sensor"))?,
+            metrics: self.metrics.unwrap_or_default(),
+        })
+    }
+
+    /// The file form of a resolved scenario: every value written out.
+    pub(crate) fn from_scenario(s: &Scenario) -> Self {
+        Self {
+            name: s.name.clone(),
+            description: s.description.clone(),
+            plant: Some(s.plant),
+            nominal: Some(s.nominal),
+            observer: Some(RawObserver::from_spec(&s.observer)),
+            reference: Some(RawSignal::from_signal(&s.reference)),
+            disturbance: Some(RawSignal::from_signal(&s.disturbance)),
+            timing: Some(RawTiming {
+                t_end: Some(s.timing.t_end),
+                ts: Some(s.timing.ts),
+                substeps: Some(s.timing.substeps),
+                h: None,
+            }),
+            initial: Some(s.initial),
+            limits: Some(RawLimits {
+                torque: s.limits.torque,
+            }),
+            sensor: Some(RawSensor::from_spec(&s.sensor)),
+            metrics: Some(s.metrics),
+            controllers: Some(s.controllers.iter().map(RawController::from_spec).collect()),
+        }
+    }
+}
+
+impl RawObserver {
+    fn resolve(self, path: &KeyPath) -> Result<ObserverSpec, ScenarioError> {
+        let kind = self.kind.unwrap_or(ObserverKind::Hostdo);
+        let present = present_keys!(self;
+            zeta1 => "zeta1", zeta2 => "zeta2", zeta3 => "zeta3", zeta4 => "zeta4",
+            output => "output");
+        match kind {
+            ObserverKind::None => {
+                check_kind_keys(path, "observer", "none", &present, &[])?;
+                Ok(ObserverSpec::None)
+            }
+            ObserverKind::Hostdo => {
+                let d = HostdoSpec::default();
+                Ok(ObserverSpec::Hostdo(HostdoSpec {
+                    zeta1: self.zeta1.unwrap_or(d.zeta1),
+                    zeta2: self.zeta2.unwrap_or(d.zeta2),
+                    zeta3: self.zeta3.unwrap_or(d.zeta3),
+                    zeta4: self.zeta4.unwrap_or(d.zeta4),
+                    output: self.output.unwrap_or(d.output),
+                }))
+            }
+        }
+    }
+
+    fn from_spec(spec: &ObserverSpec) -> Self {
+        match spec {
+            ObserverSpec::None => Self {
+                kind: Some(ObserverKind::None),
+                ..Self::default()
+            },
+            ObserverSpec::Hostdo(h) => Self {
+                kind: Some(ObserverKind::Hostdo),
+                zeta1: Some(h.zeta1),
+                zeta2: Some(h.zeta2),
+                zeta3: Some(h.zeta3),
+                zeta4: Some(h.zeta4),
+                output: Some(h.output),
+            },
+        }
+    }
+}
+
+/// What a signal is used for: it decides which kinds are allowed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Role {
+    Reference,
+    Disturbance,
+}
+
+const REFERENCE_KINDS: &[&str] = &[
+    "paper",
+    "none",
+    "constant",
+    "step",
+    "sine",
+    "sines",
+    "per-joint",
+];
+const DISTURBANCE_KINDS: &[&str] = &[
+    "paper",
+    "none",
+    "constant",
+    "step",
+    "sine",
+    "sines",
+    "noise",
+    "per-joint",
+];
+
+impl RawSignal {
+    fn present(&self) -> Vec<&'static str> {
+        present_keys!(self;
+            value => "value", initial => "initial", target => "target", time => "time",
+            offset => "offset", amplitude => "amplitude", omega => "omega", phase => "phase",
+            rms => "rms", omega_cutoff => "omega_cutoff", components => "components",
+            seed => "seed", terms => "terms", joints => "joints")
+    }
+
+    fn resolve(self, path: &KeyPath, role: Role) -> Result<Signal, ScenarioError> {
+        let kinds = match role {
+            Role::Reference => REFERENCE_KINDS,
+            Role::Disturbance => DISTURBANCE_KINDS,
+        };
+        let what = match role {
+            Role::Reference => "a reference",
+            Role::Disturbance => "a disturbance",
+        };
+        let kind = self.kind.ok_or_else(|| {
+            ScenarioError::missing(
+                path.key("kind").render(),
+                format!("the kind of signal, one of: {}", kinds.join(", ")),
+            )
+        })?;
+        if role == Role::Reference && kind == SignalKind::Noise {
+            return Err(ScenarioError::invalid(
+                path.key("kind").render(),
+                "a reference must be smooth: `noise` is allowed only for disturbances",
+            ));
+        }
+        check_kind_keys(path, what, kind.as_str(), &self.present(), kind.keys())?;
+        let zero = JointValues::both(0.0);
+        Ok(match kind {
+            SignalKind::Paper => Signal::Paper,
+            SignalKind::None => Signal::None,
+            SignalKind::Constant => Signal::Constant {
+                value: require(self.value, path, "value", "the constant's value")?,
+            },
+            SignalKind::Step => Signal::Step {
+                initial: self.initial.unwrap_or(zero),
+                target: require(self.target, path, "target", "the value after the step")?,
+                time: require(self.time, path, "time", "the step time, s")?,
+            },
+            SignalKind::Sine => Signal::Sine {
+                offset: self.offset.unwrap_or(zero),
+                amplitude: require(self.amplitude, path, "amplitude", "the sine's amplitude")?,
+                omega: require(self.omega, path, "omega", "the angular frequency, rad/s")?,
+                phase: self.phase.unwrap_or(zero),
+            },
+            SignalKind::Sines => {
+                let terms = require(
+                    self.terms,
+                    path,
+                    "terms",
+                    "the list of sines, `[[...terms]]` tables with amplitude, omega and phase",
+                )?;
+                if terms.is_empty() {
+                    return Err(ScenarioError::invalid(
+                        path.key("terms").render(),
+                        "needs at least one term (use `kind = \"constant\"` for a constant)",
+                    ));
+                }
+                let terms = terms
+                    .into_iter()
+                    .enumerate()
+                    .map(|(i, t)| {
+                        let p = path.key("terms").index(i);
+                        Ok(SineTermSpec {
+                            amplitude: require(
+                                t.amplitude,
+                                &p,
+                                "amplitude",
+                                "the term's amplitude",
+                            )?,
+                            omega: require(t.omega, &p, "omega", "the angular frequency, rad/s")?,
+                            phase: t.phase.unwrap_or(zero),
+                        })
+                    })
+                    .collect::<Result<Vec<_>, ScenarioError>>()?;
+                Signal::Sines {
+                    offset: self.offset.unwrap_or(zero),
+                    terms,
+                }
+            }
+            SignalKind::Noise => Signal::Noise {
+                rms: require(self.rms, path, "rms", "the RMS value of the noise")?,
+                omega_cutoff: require(
+                    self.omega_cutoff,
+                    path,
+                    "omega_cutoff",
+                    "the cut-off angular frequency, rad/s",
+                )?,
+                components: self.components.unwrap_or(DEFAULT_NOISE_COMPONENTS),
+                seed: require(
+                    self.seed,
+                    path,
+                    "seed",
+                    "noise needs an explicit seed so that runs are reproducible",
+                )?,
+            },
+            SignalKind::PerJoint => {
+                let joints = require(
+                    self.joints,
+                    path,
+                    "joints",
+                    "two `[[...joints]]` tables, one signal per joint",
+                )?;
+                if joints.len() != 2 {
+                    return Err(ScenarioError::invalid(
+                        path.key("joints").render(),
+                        format!(
+                            "needs exactly 2 entries (one per joint), found {}",
+                            joints.len()
+                        ),
+                    ));
+                }
+                let mut resolved = Vec::with_capacity(2);
+                for (i, j) in joints.into_iter().enumerate() {
+                    let p = path.key("joints").index(i);
+                    if j.kind == Some(SignalKind::PerJoint) {
+                        return Err(ScenarioError::invalid(
+                            p.key("kind").render(),
+                            "a joint's signal cannot itself be `per-joint`",
+                        ));
+                    }
+                    resolved.push(j.resolve(&p, role)?);
+                }
+                let second = resolved.pop().unwrap_or(Signal::None);
+                let first = resolved.pop().unwrap_or(Signal::None);
+                Signal::PerJoint(Box::new([first, second]))
+            }
+        })
+    }
+
+    fn from_signal(s: &Signal) -> Self {
+        let with_kind = |kind| Self {
+            kind: Some(kind),
+            ..Self::default()
+        };
+        match s {
+            Signal::Paper => with_kind(SignalKind::Paper),
+            Signal::None => with_kind(SignalKind::None),
+            Signal::Constant { value } => Self {
+                value: Some(*value),
+                ..with_kind(SignalKind::Constant)
+            },
+            Signal::Step {
+                initial,
+                target,
+                time,
+            } => Self {
+                initial: Some(*initial),
+                target: Some(*target),
+                time: Some(*time),
+                ..with_kind(SignalKind::Step)
+            },
+            Signal::Sine {
+                offset,
+                amplitude,
+                omega,
+                phase,
+            } => Self {
+                offset: Some(*offset),
+                amplitude: Some(*amplitude),
+                omega: Some(*omega),
+                phase: Some(*phase),
+                ..with_kind(SignalKind::Sine)
+            },
+            Signal::Sines { offset, terms } => Self {
+                offset: Some(*offset),
+                terms: Some(
+                    terms
+                        .iter()
+                        .map(|t| RawSineTerm {
+                            amplitude: Some(t.amplitude),
+                            omega: Some(t.omega),
+                            phase: Some(t.phase),
+                        })
+                        .collect(),
+                ),
+                ..with_kind(SignalKind::Sines)
+            },
+            Signal::Noise {
+                rms,
+                omega_cutoff,
+                components,
+                seed,
+            } => Self {
+                rms: Some(*rms),
+                omega_cutoff: Some(*omega_cutoff),
+                components: Some(*components),
+                seed: Some(*seed),
+                ..with_kind(SignalKind::Noise)
+            },
+            Signal::PerJoint(joints) => Self {
+                joints: Some(joints.iter().map(Self::from_signal).collect()),
+                ..with_kind(SignalKind::PerJoint)
+            },
+        }
+    }
+}
+
+impl RawTiming {
+    fn resolve(self, path: &KeyPath) -> Result<TimingSpec, ScenarioError> {
+        let t_end = require(self.t_end, path, "t_end", "the horizon T, s")?;
+        let ts = require(self.ts, path, "ts", "the controller's sample period Ts, s")?;
+        let substeps = match (self.substeps, self.h) {
+            (Some(_), Some(_)) => {
+                return Err(ScenarioError::invalid(
+                    path.key("h").render(),
+                    "give either `substeps` or `h`, not both",
+                ));
+            }
+            (Some(n), None) => n,
+            (None, None) => DEFAULT_SUBSTEPS,
+            (None, Some(h)) => substeps_from_h(ts, h, &path.key("h"))?,
+        };
+        Ok(TimingSpec {
+            t_end,
+            ts,
+            substeps,
+        })
+    }
+}
+
+/// `Ts / h` as an integer, or an error if `Ts` is not a multiple of `h`.
+fn substeps_from_h(ts: f64, h: f64, path: &KeyPath) -> Result<u32, ScenarioError> {
+    if !(h.is_finite() && h > 0.0) {
+        return Err(ScenarioError::out_of_range(
+            path.render(),
+            h,
+            "the RK4 step h must be positive and finite",
+        ));
+    }
+    if !(ts.is_finite() && ts > 0.0) {
+        // Reported against `ts` by validation.
+        return Ok(DEFAULT_SUBSTEPS);
+    }
+    let ratio = ts / h;
+    let n = ratio.round();
+    if n < 1.0 || (ratio - n).abs() > MULTIPLE_TOLERANCE * n || n > f64::from(u32::MAX) {
+        return Err(ScenarioError::invalid(
+            path.render(),
+            format!(
+                "got {h}; Ts = {ts} must be a whole multiple of h (Ts/h = {ratio}), so that the \
+                 torque is held over whole RK4 steps"
+            ),
+        ));
+    }
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // 1 ≤ n ≤ u32::MAX
+    Ok(n as u32)
+}
+
+impl RawSensor {
+    fn resolve(self, path: &KeyPath) -> Result<SensorSpec, ScenarioError> {
+        let present = present_keys!(self;
+            sigma_q => "sigma_q", sigma_qd => "sigma_qd", seed => "seed");
+        match self.kind.unwrap_or(SensorKind::Perfect) {
+            SensorKind::Perfect => {
+                check_kind_keys(path, "sensor", "perfect", &present, &[])?;
+                Ok(SensorSpec::Perfect)
+            }
+            SensorKind::Noisy => Ok(SensorSpec::Noisy(NoisySensorSpec {
+                sigma_q: self.sigma_q.unwrap_or(JointValues::both(0.0)),
+                sigma_qd: self.sigma_qd.unwrap_or(JointValues::both(0.0)),
+                seed: require(
+                    self.seed,
+                    path,
+                    "seed",
+                    "sensor noise needs an explicit seed so that runs are reproducible",
+                )?,
+            })),
+        }
+    }
+
+    fn from_spec(s: &SensorSpec) -> Self {
+        match s {
+            SensorSpec::Perfect => Self {
+                kind: Some(SensorKind::Perfect),
+                ..Self::default()
+            },
+            SensorSpec::Noisy(n) => Self {
+                kind: Some(SensorKind::Noisy),
+                sigma_q: Some(n.sigma_q),
+                sigma_qd: Some(n.sigma_qd),
+                seed: Some(n.seed),
+            },
+        }
+    }
+}
+
+const REACHING_KEYS: &[&str] = &["k", "gamma", "eta"];
+const CNFT_KEYS: &[&str] = &[
+    "k1",
+    "k2",
+    "omega1",
+    "phi1",
+    "alpha_m",
+    "r0",
+    "rho0",
+    "kappa",
+    "alpha0",
+    "beta0",
+    "adaptation",
+    "beta_placement",
+];
+
+impl RawController {
+    fn present(&self) -> Vec<&'static str> {
+        present_keys!(self;
+            k => "k", gamma => "gamma", eta => "eta", k1 => "k1", k2 => "k2",
+            omega1 => "omega1", phi1 => "phi1", alpha_m => "alpha_m", r0 => "r0",
+            rho0 => "rho0", kappa => "kappa", alpha0 => "alpha0", beta0 => "beta0",
+            adaptation => "adaptation", beta_placement => "beta_placement")
+    }
+
+    fn resolve(self, path: &KeyPath) -> Result<ControllerSpec, ScenarioError> {
+        let kind = self.kind.ok_or_else(|| {
+            ScenarioError::missing(
+                path.key("kind").render(),
+                "the controller family: smc, nsm, nftsm or cnft-asta",
+            )
+        })?;
+        let allowed = match kind {
+            ControllerKind::CnftAsta => CNFT_KEYS,
+            _ => REACHING_KEYS,
+        };
+        check_kind_keys(
+            path,
+            "a controller of kind",
+            kind.as_str(),
+            &self.present(),
+            allowed,
+        )?;
+        let surface_path = path.key("surface");
+        let surface = self.surface.unwrap_or_default();
+        let reaching = || {
+            let d = ReachingSpec::default();
+            ReachingSpec {
+                k: self.k.unwrap_or(d.k),
+                gamma: self.gamma.unwrap_or(d.gamma),
+                eta: self.eta.unwrap_or(d.eta),
+            }
+        };
+        let law = match kind {
+            ControllerKind::Smc => ControlLaw::Smc {
+                reaching: reaching(),
+                surface: surface.linear(&surface_path)?,
+            },
+            ControllerKind::Nsm => ControlLaw::Nsm {
+                reaching: reaching(),
+                surface: surface.nsm(&surface_path)?,
+            },
+            ControllerKind::Nftsm => ControlLaw::Nftsm {
+                reaching: reaching(),
+                surface: surface.nftsm(&surface_path, "nftsm")?,
+            },
+            ControllerKind::CnftAsta => {
+                let d = CnftAstaSpec::default();
+                ControlLaw::CnftAsta {
+                    params: CnftAstaSpec {
+                        k1: self.k1.unwrap_or(d.k1),
+                        k2: self.k2.unwrap_or(d.k2),
+                        omega1: self.omega1.unwrap_or(d.omega1),
+                        phi1: self.phi1.unwrap_or(d.phi1),
+                        alpha_m: self.alpha_m.unwrap_or(d.alpha_m),
+                        r0: self.r0.unwrap_or(d.r0),
+                        rho0: self.rho0.unwrap_or(d.rho0),
+                        kappa: self.kappa.unwrap_or(d.kappa),
+                        alpha0: self.alpha0.unwrap_or(d.alpha0),
+                        beta0: self.beta0.unwrap_or(d.beta0),
+                        adaptation: self.adaptation.unwrap_or(d.adaptation),
+                        beta_placement: self.beta_placement.unwrap_or(d.beta_placement),
+                    },
+                    surface: surface.nftsm(&surface_path, "cnft-asta")?,
+                }
+            }
+        };
+        Ok(ControllerSpec {
+            name: self.name.unwrap_or_else(|| kind.as_str().to_owned()),
+            compensate: self.compensate.unwrap_or(kind == ControllerKind::CnftAsta),
+            torque_limit: self.torque_limit,
+            law,
+        })
+    }
+
+    fn from_spec(c: &ControllerSpec) -> Self {
+        let mut raw = Self {
+            kind: Some(c.kind()),
+            name: Some(c.name.clone()),
+            compensate: Some(c.compensate),
+            torque_limit: c.torque_limit,
+            ..Self::default()
+        };
+        let reaching = |raw: &mut Self, r: &ReachingSpec| {
+            raw.k = Some(r.k);
+            raw.gamma = Some(r.gamma);
+            raw.eta = Some(r.eta);
+        };
+        let mut surface = RawSurface::default();
+        match &c.law {
+            ControlLaw::Smc {
+                reaching: r,
+                surface: s,
+            } => {
+                reaching(&mut raw, r);
+                surface.sigma0 = Some(s.sigma0);
+            }
+            ControlLaw::Nsm {
+                reaching: r,
+                surface: s,
+            } => {
+                reaching(&mut raw, r);
+                surface.sigma = Some(s.sigma);
+                surface.set_exponent(s.exponent);
+            }
+            ControlLaw::Nftsm {
+                reaching: r,
+                surface: s,
+            } => {
+                reaching(&mut raw, r);
+                surface.set_nftsm(s);
+            }
+            ControlLaw::CnftAsta {
+                params: p,
+                surface: s,
+            } => {
+                raw.k1 = Some(p.k1);
+                raw.k2 = Some(p.k2);
+                raw.omega1 = Some(p.omega1);
+                raw.phi1 = Some(p.phi1);
+                raw.alpha_m = Some(p.alpha_m);
+                raw.r0 = Some(p.r0);
+                raw.rho0 = Some(p.rho0);
+                raw.kappa = Some(p.kappa);
+                raw.alpha0 = Some(p.alpha0);
+                raw.beta0 = Some(p.beta0);
+                raw.adaptation = Some(p.adaptation);
+                raw.beta_placement = Some(p.beta_placement);
+                surface.set_nftsm(s);
+            }
+        }
+        raw.surface = Some(surface);
+        raw
+    }
+}
+
+impl RawSurface {
+    fn present(&self) -> Vec<&'static str> {
+        present_keys!(self;
+            sigma0 => "sigma0", sigma => "sigma", sigma1 => "sigma1", sigma2 => "sigma2",
+            phi => "phi", lp => "lp", l => "l", p => "p")
+    }
+
+    fn exponent(&self, path: &KeyPath) -> Result<ExponentSpec, ScenarioError> {
+        match (self.lp, self.l, self.p) {
+            (None, None, None) => Ok(ExponentSpec::default()),
+            (Some(r), None, None) => Ok(ExponentSpec::Ratio(r)),
+            (None, Some(l), Some(p)) => Ok(ExponentSpec::Odd { l, p }),
+            (Some(_), _, _) => Err(ScenarioError::invalid(
+                path.key("lp").render(),
+                "give the exponent either as `lp` or as `l` and `p`, not both",
+            )),
+            (None, Some(_), None) => Err(ScenarioError::missing(
+                path.key("p").render(),
+                "`l` needs its denominator `p` (or give the ratio as `lp`)",
+            )),
+            (None, None, Some(_)) => Err(ScenarioError::missing(
+                path.key("l").render(),
+                "`p` needs its numerator `l` (or give the ratio as `lp`)",
+            )),
+        }
+    }
+
+    fn linear(&self, path: &KeyPath) -> Result<LinearSurfaceSpec, ScenarioError> {
+        check_kind_keys(path, "the surface of", "smc", &self.present(), &["sigma0"])?;
+        Ok(LinearSurfaceSpec {
+            sigma0: self.sigma0.unwrap_or(LinearSurfaceSpec::default().sigma0),
+        })
+    }
+
+    fn nsm(&self, path: &KeyPath) -> Result<NsmSurfaceSpec, ScenarioError> {
+        check_kind_keys(
+            path,
+            "the surface of",
+            "nsm",
+            &self.present(),
+            &["sigma", "lp", "l", "p"],
+        )?;
+        Ok(NsmSurfaceSpec {
+            sigma: self.sigma.unwrap_or(NsmSurfaceSpec::default().sigma),
+            exponent: self.exponent(path)?,
+        })
+    }
+
+    fn nftsm(&self, path: &KeyPath, kind: &str) -> Result<NftsmSurfaceSpec, ScenarioError> {
+        check_kind_keys(
+            path,
+            "the surface of",
+            kind,
+            &self.present(),
+            &["sigma1", "sigma2", "phi", "lp", "l", "p"],
+        )?;
+        let d = NftsmSurfaceSpec::default();
+        Ok(NftsmSurfaceSpec {
+            sigma1: self.sigma1.unwrap_or(d.sigma1),
+            sigma2: self.sigma2.unwrap_or(d.sigma2),
+            phi: self.phi.unwrap_or(d.phi),
+            exponent: self.exponent(path)?,
+        })
+    }
+
+    fn set_exponent(&mut self, e: ExponentSpec) {
+        match e {
+            ExponentSpec::Odd { l, p } => {
+                self.l = Some(l);
+                self.p = Some(p);
+            }
+            ExponentSpec::Ratio(r) => self.lp = Some(r),
+        }
+    }
+
+    fn set_nftsm(&mut self, s: &NftsmSurfaceSpec) {
+        self.sigma1 = Some(s.sigma1);
+        self.sigma2 = Some(s.sigma2);
+        self.phi = Some(s.phi);
+        self.set_exponent(s.exponent);
+    }
+}
+
+/// Keys that are alternatives to each other in one table: setting one by an override removes
+/// the others (`h` replaces `substeps`, `lp` replaces `l` and `p`).
+pub(crate) const ALTERNATIVES: &[(&str, &[&str])] = &[
+    ("h", &["substeps"]),
+    ("substeps", &["h"]),
+    ("lp", &["l", "p"]),
+    ("l", &["lp"]),
+    ("p", &["lp"]),
+];

@@ -1,0 +1,761 @@
+//! The resolved scenario model: what a scenario file means once defaults are filled in and
+//! alternatives are resolved. Every value here is concrete; [`Scenario::paper`] builds the
+//! reproduction scenario of NOTES 22 directly.
+
+use serde::{Deserialize, Serialize};
+use tethys_plant::TwoLinkParams;
+
+/// A full experiment on the 2-DOF underwater arm: the true plant, the nominal model the
+/// controllers and the observer believe in, the observer, the controllers to compare, the
+/// reference, the external disturbance, the sensor, the timing and the initial state.
+///
+/// Parse one with [`Scenario::from_toml_str`] or [`Scenario::from_file`]; write one with
+/// [`Scenario::to_toml_string`]; run it with [`run_all`](crate::run_all).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    /// A short name (for reports and file names), if given.
+    pub name: Option<String>,
+    /// A free-text description, if given.
+    pub description: Option<String>,
+    /// The true plant.
+    pub plant: PlantSpec,
+    /// The nominal model used by the controllers, the observer and the `Δ_true` record.
+    pub nominal: NominalSpec,
+    /// The disturbance observer shared by every run.
+    pub observer: ObserverSpec,
+    /// The controllers to compare, each run in its own closed loop.
+    pub controllers: Vec<ControllerSpec>,
+    /// The desired trajectory `q_d(t)`.
+    pub reference: Signal,
+    /// The external torque `τ_edis(t)` of eq. (1), N·m.
+    pub disturbance: Signal,
+    /// Horizon, sample period and integration substeps.
+    pub timing: TimingSpec,
+    /// The initial state of the true plant.
+    pub initial: InitialSpec,
+    /// Global actuator limits (a controller's own `torque_limit` takes precedence).
+    pub limits: LimitsSpec,
+    /// What the controllers and the observer measure.
+    pub sensor: SensorSpec,
+    /// Settings of the summary metrics.
+    pub metrics: MetricsSpec,
+}
+
+impl Scenario {
+    /// The reproduction scenario for Table 2 (NOTES 22): T = 20 s, Ts = 0.01 s, h = Ts/10,
+    /// q(0) = (0.15, 0.15) rad, q̇(0) = 0, the nominal model equal to the true one, Table 1 gains,
+    /// the paper's reference and disturbance, and the four controllers in the order SMC, NSM,
+    /// NFTSM, CNFT-ASTA, only the last one compensating with the HOSTDO estimate.
+    #[must_use]
+    pub fn paper() -> Self {
+        Self {
+            name: Some("paper".to_owned()),
+            description: Some(
+                "Reproduction of Table 2: the settings of NOTES 22 (chosen, not stated in the paper)"
+                    .to_owned(),
+            ),
+            plant: PlantSpec::default(),
+            nominal: NominalSpec::default(),
+            observer: ObserverSpec::Hostdo(HostdoSpec::default()),
+            controllers: vec![
+                ControllerSpec::paper(ControllerKind::Smc),
+                ControllerSpec::paper(ControllerKind::Nsm),
+                ControllerSpec::paper(ControllerKind::Nftsm),
+                ControllerSpec::paper(ControllerKind::CnftAsta),
+            ],
+            reference: Signal::Paper,
+            disturbance: Signal::Paper,
+            timing: TimingSpec {
+                t_end: 20.0,
+                ts: 0.01,
+                substeps: 10,
+            },
+            initial: InitialSpec {
+                q0: [0.15, 0.15],
+                qd0: [0.0, 0.0],
+            },
+            limits: LimitsSpec::default(),
+            sensor: SensorSpec::Perfect,
+            metrics: MetricsSpec::default(),
+        }
+    }
+
+    /// The controller names, in order.
+    #[must_use]
+    pub fn controller_names(&self) -> Vec<&str> {
+        self.controllers.iter().map(|c| c.name.as_str()).collect()
+    }
+
+    /// The index of the controller called `name`, if any.
+    #[must_use]
+    pub fn controller_index(&self, name: &str) -> Option<usize> {
+        self.controllers.iter().position(|c| c.name == name)
+    }
+}
+
+/// Which physics the plant (or the nominal model) has.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlantModel {
+    /// The rigid arm of eq. (31) plus drag and buoyancy (Appendix A).
+    #[default]
+    Underwater,
+    /// The rigid arm of eq. (31) alone (no drag, no buoyancy).
+    Rigid,
+}
+
+/// The true plant: its physics and the arm parameters (Table 1 by default).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PlantSpec {
+    /// `underwater` (default) or `rigid`.
+    pub model: PlantModel,
+    /// Mass of link 1 (point mass at its tip), kg.
+    pub m1: f64,
+    /// Mass of link 2 (point mass at its tip), kg.
+    pub m2: f64,
+    /// Length of link 1, m.
+    pub l1: f64,
+    /// Length of link 2, m.
+    pub l2: f64,
+    /// Diameter of link 1 (drag), m.
+    pub d1: f64,
+    /// Diameter of link 2 (drag), m.
+    pub d2: f64,
+    /// Fluid density ρ_f, kg/m³.
+    pub rho_fluid: f64,
+    /// Arm density ρ_m, kg/m³.
+    pub rho_arm: f64,
+    /// Drag coefficient C_D.
+    pub drag_coeff: f64,
+    /// Gravity acceleration, m/s².
+    pub g: f64,
+}
+
+impl Default for PlantSpec {
+    /// The underwater arm with the parameters of Table 1.
+    fn default() -> Self {
+        Self::from_params(PlantModel::Underwater, &TwoLinkParams::paper())
+    }
+}
+
+impl PlantSpec {
+    /// A plant specification from a model and a parameter set.
+    #[must_use]
+    pub fn from_params(model: PlantModel, p: &TwoLinkParams) -> Self {
+        Self {
+            model,
+            m1: p.m1,
+            m2: p.m2,
+            l1: p.l1,
+            l2: p.l2,
+            d1: p.d1,
+            d2: p.d2,
+            rho_fluid: p.rho_fluid,
+            rho_arm: p.rho_arm,
+            drag_coeff: p.drag_coeff,
+            g: p.g,
+        }
+    }
+
+    /// The arm parameters.
+    #[must_use]
+    pub fn params(&self) -> TwoLinkParams {
+        TwoLinkParams {
+            m1: self.m1,
+            m2: self.m2,
+            l1: self.l1,
+            l2: self.l2,
+            d1: self.d1,
+            d2: self.d2,
+            rho_fluid: self.rho_fluid,
+            rho_arm: self.rho_arm,
+            drag_coeff: self.drag_coeff,
+            g: self.g,
+        }
+    }
+}
+
+/// The nominal model `M0, f` of eq. (2), as changes to the true plant: every parameter that is
+/// not given equals the true one. Factors multiply the true values; a factor and an explicit
+/// value of the same parameter cannot both be given.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+#[allow(missing_docs)] // the parameter fields mirror `PlantSpec`, documented there
+pub struct NominalSpec {
+    /// The nominal physics; default: the plant's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub model: Option<PlantModel>,
+    /// Multiplies both true masses (`m1`, `m2`), for example 0.8 for a 20 % underestimate.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mass_factor: Option<f64>,
+    /// Multiplies the true drag coefficient.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub drag_factor: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub m1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub m2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub l1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub l2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub d1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub d2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rho_fluid: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rho_arm: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub drag_coeff: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub g: Option<f64>,
+}
+
+impl NominalSpec {
+    /// The nominal physics and parameters for the true plant `plant`.
+    ///
+    /// Factors apply to the true values; [`validate`](Scenario::validate) rejects a factor given
+    /// together with an explicit value of the same parameter.
+    #[must_use]
+    pub fn resolve(&self, plant: &PlantSpec) -> (PlantModel, TwoLinkParams) {
+        let t = plant.params();
+        let mass_factor = self.mass_factor.unwrap_or(1.0);
+        let drag_factor = self.drag_factor.unwrap_or(1.0);
+        let p = TwoLinkParams {
+            m1: self.m1.unwrap_or(t.m1 * mass_factor),
+            m2: self.m2.unwrap_or(t.m2 * mass_factor),
+            l1: self.l1.unwrap_or(t.l1),
+            l2: self.l2.unwrap_or(t.l2),
+            d1: self.d1.unwrap_or(t.d1),
+            d2: self.d2.unwrap_or(t.d2),
+            rho_fluid: self.rho_fluid.unwrap_or(t.rho_fluid),
+            rho_arm: self.rho_arm.unwrap_or(t.rho_arm),
+            drag_coeff: self.drag_coeff.unwrap_or(t.drag_coeff * drag_factor),
+            g: self.g.unwrap_or(t.g),
+        };
+        (self.model.unwrap_or(plant.model), p)
+    }
+}
+
+/// The disturbance observer of every run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ObserverSpec {
+    /// No observer: no `Δ̂` (a controller cannot compensate).
+    None,
+    /// The HOSTDO of Section 3.1, eqs. (4)–(5).
+    Hostdo(HostdoSpec),
+}
+
+/// Gains and output of the HOSTDO, eq. (4); Table 1 by default.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HostdoSpec {
+    /// ζ1, on ε1^[3/4].
+    pub zeta1: f64,
+    /// ζ2, on ε1^[1/2].
+    pub zeta2: f64,
+    /// ζ3, on ε1^[1/4].
+    pub zeta3: f64,
+    /// ζ4, on sgn(ε1).
+    pub zeta4: f64,
+    /// Which quantity is reported as `Δ̂` (NOTES 14).
+    pub output: ObserverOutput,
+}
+
+impl Default for HostdoSpec {
+    /// Table 1: ζ = (8, 22, 8, 2), `Δ̂ = x̂3`.
+    fn default() -> Self {
+        Self {
+            zeta1: 8.0,
+            zeta2: 22.0,
+            zeta3: 8.0,
+            zeta4: 2.0,
+            output: ObserverOutput::ThirdState,
+        }
+    }
+}
+
+/// The HOSTDO's disturbance estimate (NOTES 14).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ObserverOutput {
+    /// `Δ̂ = x̂3`, the observer's third state (default).
+    #[default]
+    #[serde(rename = "x3")]
+    ThirdState,
+    /// `Δ̂ = x̂3 + z2`, the printed formula's magnitude.
+    #[serde(rename = "x3+z2")]
+    ThirdStatePlusCorrection,
+}
+
+/// Two joint values: joint 1 and joint 2. In a file, a number means the same value for both
+/// joints, and an array `[j1, j2]` gives one per joint.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointValues(pub [f64; 2]);
+
+impl JointValues {
+    /// The same value on both joints.
+    #[must_use]
+    pub const fn both(v: f64) -> Self {
+        Self([v, v])
+    }
+
+    /// The value of joint `i` (0 or 1).
+    #[must_use]
+    pub fn get(&self, i: usize) -> f64 {
+        self.0.get(i).copied().unwrap_or(0.0)
+    }
+}
+
+/// A time signal per joint: the reference `q_d(t)` or the disturbance `τ_edis(t)`.
+///
+/// Every numeric parameter is a [`JointValues`]: a number for both joints or `[j1, j2]`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Signal {
+    /// The paper's signal (Section 4): as a reference, `sin(0.5t) + cos(0.15t) − 1` rad; as a
+    /// disturbance, `0.5 + 1.5 sin t` N·m, on both joints.
+    Paper,
+    /// Zero.
+    None,
+    /// A constant.
+    Constant {
+        /// The value (rad or N·m).
+        value: JointValues,
+    },
+    /// A step from `initial` to `target` at `time`.
+    Step {
+        /// The value before the step.
+        initial: JointValues,
+        /// The value from `time` on.
+        target: JointValues,
+        /// The step time, s.
+        time: f64,
+    },
+    /// `offset + amplitude·sin(omega·t + phase)`.
+    Sine {
+        /// The offset.
+        offset: JointValues,
+        /// The amplitude.
+        amplitude: JointValues,
+        /// The angular frequency, rad/s.
+        omega: JointValues,
+        /// The phase, rad.
+        phase: JointValues,
+    },
+    /// `offset + Σ amplitude_j·sin(omega_j·t + phase_j)`.
+    Sines {
+        /// The offset.
+        offset: JointValues,
+        /// The terms of the sum.
+        terms: Vec<SineTermSpec>,
+    },
+    /// Seeded band-limited noise: a sum of `components` sines with random phases and
+    /// frequencies spread over `(0, omega_cutoff)`, scaled to the given RMS (disturbance only).
+    Noise {
+        /// The RMS value.
+        rms: JointValues,
+        /// The cut-off angular frequency, rad/s.
+        omega_cutoff: f64,
+        /// How many sines make up the noise.
+        components: usize,
+        /// The seed of the generator.
+        seed: u64,
+    },
+    /// A different signal per joint.
+    PerJoint(Box<[Signal; 2]>),
+}
+
+/// One term `amplitude·sin(omega·t + phase)` of [`Signal::Sines`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SineTermSpec {
+    /// The amplitude.
+    pub amplitude: JointValues,
+    /// The angular frequency, rad/s.
+    pub omega: JointValues,
+    /// The phase, rad.
+    pub phase: JointValues,
+}
+
+/// Horizon, sample period and integration step (NOTES 20).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TimingSpec {
+    /// The horizon T, s.
+    pub t_end: f64,
+    /// The controller's sample period Ts, s.
+    pub ts: f64,
+    /// RK4 steps per sample period: h = Ts / substeps.
+    pub substeps: u32,
+}
+
+impl TimingSpec {
+    /// The RK4 step h = Ts / substeps, s.
+    #[must_use]
+    pub fn h(&self) -> f64 {
+        self.ts / f64::from(self.substeps)
+    }
+}
+
+/// The initial state of the true plant. The observer starts from it (NOTES 15).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct InitialSpec {
+    /// q(0), rad.
+    #[serde(deserialize_with = "crate::raw::exact_pair")]
+    pub q0: [f64; 2],
+    /// q̇(0), rad/s.
+    #[serde(deserialize_with = "crate::raw::exact_pair")]
+    pub qd0: [f64; 2],
+}
+
+/// Global limits, applied to every controller that has none of its own.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LimitsSpec {
+    /// Symmetric torque limit per joint, N·m: the applied torque is clamped to `[−limit, limit]`.
+    pub torque: Option<JointValues>,
+}
+
+/// What the controllers and the observer measure.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum SensorSpec {
+    /// The true state.
+    #[default]
+    Perfect,
+    /// The true state plus seeded Gaussian noise on q and q̇.
+    Noisy(NoisySensorSpec),
+}
+
+/// Parameters of [`SensorSpec::Noisy`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NoisySensorSpec {
+    /// Standard deviation of the noise on q, rad.
+    pub sigma_q: JointValues,
+    /// Standard deviation of the noise on q̇, rad/s.
+    pub sigma_qd: JointValues,
+    /// The seed of the generator.
+    pub seed: u64,
+}
+
+/// Settings of the summary metrics.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MetricsSpec {
+    /// Start of the steady-state window, s: the steady-state metrics ignore samples before it.
+    /// Default 2 s.
+    pub transient: f64,
+}
+
+impl MetricsSpec {
+    /// The default start of the steady-state window, s.
+    pub const DEFAULT_TRANSIENT: f64 = 2.0;
+}
+
+impl Default for MetricsSpec {
+    fn default() -> Self {
+        Self {
+            transient: Self::DEFAULT_TRANSIENT,
+        }
+    }
+}
+
+/// The four controller families of the paper.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ControllerKind {
+    /// Controller 1: conventional sliding mode, (A2).
+    Smc,
+    /// Controller 2: nonsingular terminal sliding mode, (A3).
+    Nsm,
+    /// Controller 3: nonsingular fast terminal sliding mode, (A4)–(A6).
+    Nftsm,
+    /// The proposed CNFT control with ASTA, (8)–(9).
+    CnftAsta,
+}
+
+impl ControllerKind {
+    /// All kinds, in the paper's order.
+    pub const ALL: [Self; 4] = [Self::Smc, Self::Nsm, Self::Nftsm, Self::CnftAsta];
+
+    /// The name used in scenario files: `smc`, `nsm`, `nftsm` or `cnft-asta`.
+    #[must_use]
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Self::Smc => "smc",
+            Self::Nsm => "nsm",
+            Self::Nftsm => "nftsm",
+            Self::CnftAsta => "cnft-asta",
+        }
+    }
+}
+
+impl core::fmt::Display for ControllerKind {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// One controller to run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ControllerSpec {
+    /// A unique name; default: the kind (`smc`, …).
+    pub name: String,
+    /// Whether the controller subtracts the observer's `Δ̂`; default `true` for CNFT-ASTA and
+    /// `false` for the baselines, as in the paper.
+    pub compensate: bool,
+    /// The controller's own torque limit per joint, N·m (overrides `[limits] torque`).
+    pub torque_limit: Option<JointValues>,
+    /// The control law and its parameters.
+    pub law: ControlLaw,
+}
+
+impl ControllerSpec {
+    /// The controller of the given kind with the parameters of Table 1, named after its kind,
+    /// compensating only for CNFT-ASTA and without a torque limit.
+    #[must_use]
+    pub fn paper(kind: ControllerKind) -> Self {
+        let law = match kind {
+            ControllerKind::Smc => ControlLaw::Smc {
+                reaching: ReachingSpec::default(),
+                surface: LinearSurfaceSpec::default(),
+            },
+            ControllerKind::Nsm => ControlLaw::Nsm {
+                reaching: ReachingSpec::default(),
+                surface: NsmSurfaceSpec::default(),
+            },
+            ControllerKind::Nftsm => ControlLaw::Nftsm {
+                reaching: ReachingSpec::default(),
+                surface: NftsmSurfaceSpec::default(),
+            },
+            ControllerKind::CnftAsta => ControlLaw::CnftAsta {
+                params: CnftAstaSpec::default(),
+                surface: NftsmSurfaceSpec::default(),
+            },
+        };
+        Self {
+            name: kind.as_str().to_owned(),
+            compensate: kind == ControllerKind::CnftAsta,
+            torque_limit: None,
+            law,
+        }
+    }
+
+    /// The controller's family.
+    #[must_use]
+    pub fn kind(&self) -> ControllerKind {
+        self.law.kind()
+    }
+}
+
+/// A control law with its parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ControlLaw {
+    /// Controller 1, (A2), on the linear surface `s = ė + σ0 e`.
+    Smc {
+        /// Reaching-law gains.
+        reaching: ReachingSpec,
+        /// The surface.
+        surface: LinearSurfaceSpec,
+    },
+    /// Controller 2, (A3), on the NSM surface `s = e + σ'0 ė^[l'/p']`.
+    Nsm {
+        /// Reaching-law gains.
+        reaching: ReachingSpec,
+        /// The surface.
+        surface: NsmSurfaceSpec,
+    },
+    /// Controller 3, (A4)–(A6), on the NFTSM surface (6).
+    Nftsm {
+        /// Reaching-law gains.
+        reaching: ReachingSpec,
+        /// The surface.
+        surface: NftsmSurfaceSpec,
+    },
+    /// The proposed controller, (8)–(9), on the NFTSM surface (6).
+    CnftAsta {
+        /// The ASTA parameters.
+        params: CnftAstaSpec,
+        /// The surface.
+        surface: NftsmSurfaceSpec,
+    },
+}
+
+impl ControlLaw {
+    /// The family of this law.
+    #[must_use]
+    pub fn kind(&self) -> ControllerKind {
+        match self {
+            Self::Smc { .. } => ControllerKind::Smc,
+            Self::Nsm { .. } => ControllerKind::Nsm,
+            Self::Nftsm { .. } => ControllerKind::Nftsm,
+            Self::CnftAsta { .. } => ControllerKind::CnftAsta,
+        }
+    }
+}
+
+/// The exponential reaching law `k s + (γ + η) sgn(s)` of the baselines (NOTES 10).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReachingSpec {
+    /// The proportional gain k (k0, k'0, k''0 of Table 1).
+    pub k: f64,
+    /// The disturbance bound γ.
+    pub gamma: f64,
+    /// The small margin η.
+    pub eta: f64,
+}
+
+impl Default for ReachingSpec {
+    /// Table 1: k = 20, γ = 2, η = 0.1.
+    fn default() -> Self {
+        Self {
+            k: 20.0,
+            gamma: 2.0,
+            eta: 0.1,
+        }
+    }
+}
+
+/// The linear surface `s = ė + σ0 e` of Controller 1.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearSurfaceSpec {
+    /// σ0 (Table 1: 1).
+    pub sigma0: f64,
+}
+
+impl Default for LinearSurfaceSpec {
+    fn default() -> Self {
+        Self { sigma0: 1.0 }
+    }
+}
+
+/// The fractional exponent of a terminal surface: `l/p` as a ratio or as two odd integers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ExponentSpec {
+    /// `l` and `p`, positive odd integers with 1 < l/p < 2.
+    Odd {
+        /// The numerator l.
+        l: u32,
+        /// The denominator p.
+        p: u32,
+    },
+    /// The ratio l/p itself, in (1, 2).
+    Ratio(f64),
+}
+
+impl Default for ExponentSpec {
+    /// l/p = 9/7 (NOTES 8: Table 1's 7/9 read the only way the text allows).
+    fn default() -> Self {
+        Self::Odd { l: 9, p: 7 }
+    }
+}
+
+/// The NSM surface `s = e + σ'0 ė^[l'/p']` of Controller 2.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NsmSurfaceSpec {
+    /// σ'0 (Table 1: 1).
+    pub sigma: f64,
+    /// l'/p' (default 9/7).
+    pub exponent: ExponentSpec,
+}
+
+impl Default for NsmSurfaceSpec {
+    fn default() -> Self {
+        Self {
+            sigma: 1.0,
+            exponent: ExponentSpec::default(),
+        }
+    }
+}
+
+/// The NFTSM surface (6), `s = e + σ1 e^[φ] + σ2 ė^[l/p]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NftsmSurfaceSpec {
+    /// σ1 (Table 1: 1).
+    pub sigma1: f64,
+    /// σ2 (Table 1: 1).
+    pub sigma2: f64,
+    /// φ > l/p (Table 1: 1.3).
+    pub phi: f64,
+    /// l/p (default 9/7).
+    pub exponent: ExponentSpec,
+}
+
+impl Default for NftsmSurfaceSpec {
+    fn default() -> Self {
+        Self {
+            sigma1: 1.0,
+            sigma2: 1.0,
+            phi: 1.3,
+            exponent: ExponentSpec::default(),
+        }
+    }
+}
+
+/// How the adaptive gains of (9) are indexed (NOTES 11).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AdaptationSpec {
+    /// One pair (α_i, β_i) per joint, driven by |s_i| (default).
+    #[default]
+    PerJoint,
+    /// One scalar pair, driven by ‖s‖.
+    Scalar,
+}
+
+/// Where β sits in the integral term of (8) (NOTES 12).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BetaPlacementSpec {
+    /// `β(t) ∫ s/‖s‖ dt`, as printed (default).
+    #[default]
+    OutsideIntegral,
+    /// `∫ β s/‖s‖ dt`, as in the proof.
+    InsideIntegral,
+}
+
+/// Parameters of the CNFT-ASTA law (8) and the adaptive law (9); Table 1 by default.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CnftAstaSpec {
+    /// k1 (15).
+    pub k1: f64,
+    /// k2 (0.1).
+    pub k2: f64,
+    /// ω1 (5).
+    pub omega1: f64,
+    /// Φ1 (2).
+    pub phi1: f64,
+    /// α_m (0.5).
+    pub alpha_m: f64,
+    /// r0 (0.5).
+    pub r0: f64,
+    /// ρ0 (0.05).
+    pub rho0: f64,
+    /// κ (0.5): β̇ = 2κ α̇.
+    pub kappa: f64,
+    /// α(0) (0).
+    pub alpha0: f64,
+    /// β(0) (0).
+    pub beta0: f64,
+    /// Per-joint or scalar adaptation.
+    pub adaptation: AdaptationSpec,
+    /// Where β multiplies the integral.
+    pub beta_placement: BetaPlacementSpec,
+}
+
+impl Default for CnftAstaSpec {
+    fn default() -> Self {
+        Self {
+            k1: 15.0,
+            k2: 0.1,
+            omega1: 5.0,
+            phi1: 2.0,
+            alpha_m: 0.5,
+            r0: 0.5,
+            rho0: 0.05,
+            kappa: 0.5,
+            alpha0: 0.0,
+            beta0: 0.0,
+            adaptation: AdaptationSpec::PerJoint,
+            beta_placement: BetaPlacementSpec::OutsideIntegral,
+        }
+    }
+}

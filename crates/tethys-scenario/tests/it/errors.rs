@@ -1,0 +1,302 @@
+//! The error messages: each says what is wrong, where (path, line, column) and how to fix it.
+
+use tethys_scenario::{Scenario, ScenarioError};
+
+/// A minimal valid scenario; tests splice errors into it.
+const BASE: &str = r#"
+[timing]
+t_end = 1.0
+ts = 0.01
+
+[reference]
+kind = "paper"
+
+[[controllers]]
+kind = "smc"
+
+[[controllers]]
+kind = "nftsm"
+[controllers.surface]
+lp = 1.2857
+"#;
+
+fn parse_err(text: &str) -> ScenarioError {
+    Scenario::from_toml_str(text).expect_err("the scenario should be rejected")
+}
+
+#[test]
+fn base_scenario_is_valid() {
+    Scenario::from_toml_str(BASE).unwrap();
+}
+
+#[test]
+fn misspelled_top_level_key_suggests_the_nearest() {
+    let text = BASE.replace(
+        "[[controllers]]\nkind = \"smc\"",
+        "[[contrllers]]\nkind = \"smc\"",
+    );
+    let e = parse_err(&text);
+    assert!(matches!(e, ScenarioError::UnknownKey { .. }), "{e:?}");
+    assert_eq!(
+        e.to_string(),
+        "line 9, column 3: unknown key `contrllers`, did you mean `controllers`?"
+    );
+}
+
+#[test]
+fn misspelled_nested_key_names_its_path_and_position() {
+    let text = BASE.replace("t_end = 1.0", "t_edn = 1.0");
+    let e = parse_err(&text);
+    assert_eq!(
+        e.to_string(),
+        "line 3, column 1: unknown key `timing.t_edn`, did you mean `timing.t_end`?"
+    );
+    let text = BASE.replace("lp = 1.2857", "lpp = 1.2857");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("controllers[1].surface.lpp"));
+    assert_eq!(e.position(), Some((15, 1)));
+    assert!(
+        e.to_string()
+            .ends_with("did you mean `controllers[1].surface.lp`?"),
+        "{e}"
+    );
+}
+
+#[test]
+fn unrelated_unknown_key_lists_the_valid_keys() {
+    let text = BASE.replace("t_end = 1.0", "t_end = 1.0\nwhatever = 3");
+    let e = parse_err(&text);
+    let msg = e.to_string();
+    assert!(
+        msg.contains("unknown key `timing.whatever` (expected one of: `t_end`"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn misspelled_kind_suggests_the_nearest_choice() {
+    let text = BASE.replace("kind = \"smc\"", "kind = \"smcc\"");
+    let e = parse_err(&text);
+    assert_eq!(
+        e.to_string(),
+        "line 10, column 8: `controllers[0].kind` = \"smcc\" is not a valid choice, did you mean `smc`?"
+    );
+}
+
+#[test]
+fn wrong_type_gives_line_and_column() {
+    let text = BASE.replace("ts = 0.01", "ts = \"fast\"");
+    let e = parse_err(&text);
+    assert!(matches!(e, ScenarioError::WrongType { .. }), "{e:?}");
+    assert_eq!(e.position(), Some((4, 6)));
+    assert_eq!(e.path(), Some("timing.ts"));
+    let msg = e.to_string();
+    assert!(
+        msg.starts_with("line 4, column 6: `timing.ts`: invalid type: string"),
+        "{msg}"
+    );
+    assert!(msg.contains("expected a number"), "{msg}");
+}
+
+#[test]
+fn wrong_type_inside_an_array_of_tables_gives_its_path() {
+    let text = BASE.replace("lp = 1.2857", "lp = true");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("controllers[1].surface.lp"));
+    assert_eq!(e.position(), Some((15, 6)));
+}
+
+#[test]
+fn wrong_length_of_a_joint_array() {
+    let text = format!("{BASE}\n[initial]\nq0 = [0.1, 0.2, 0.3]\n");
+    let e = parse_err(&text);
+    assert!(matches!(e, ScenarioError::WrongType { .. }), "{e:?}");
+    assert_eq!(e.path(), Some("initial.q0"));
+}
+
+#[test]
+fn out_of_range_exponent_names_the_key_path_and_the_rule() {
+    let text = BASE.replace("lp = 1.2857", "lp = 0.778");
+    let e = parse_err(&text);
+    assert!(matches!(e, ScenarioError::Invalid { .. }), "{e:?}");
+    assert_eq!(e.path(), Some("controllers[1].surface.lp"));
+    assert_eq!(e.position(), Some((15, 6)));
+    let msg = e.to_string();
+    assert!(
+        msg.starts_with("line 15, column 6: `controllers[1].surface.lp`: got 0.778; "),
+        "{msg}"
+    );
+    assert!(msg.contains("must lie in (1, 2)"), "{msg}");
+}
+
+#[test]
+fn table_1_literal_exponent_is_explained() {
+    let text = BASE.replace("lp = 1.2857", "l = 7\np = 9");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("controllers[1].surface.l"));
+    let msg = e.to_string();
+    assert!(msg.contains("l = 7, p = 9"), "{msg}");
+    assert!(msg.contains("9/7"), "{msg}");
+}
+
+#[test]
+fn phi_not_above_the_exponent_is_rejected() {
+    let text = BASE.replace("lp = 1.2857", "lp = 1.5\nphi = 1.4");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("controllers[1].surface.phi"));
+}
+
+#[test]
+fn negative_mass_is_rejected_with_its_path() {
+    let text = format!("{BASE}\n[plant]\nm1 = -1.0\n");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("plant.m1"));
+    assert!(
+        e.to_string()
+            .contains("got -1; must be positive and finite"),
+        "{e}"
+    );
+}
+
+#[test]
+fn key_of_another_kind_is_rejected_with_the_kinds_keys() {
+    let text = BASE.replace("kind = \"smc\"", "kind = \"smc\"\nk1 = 3.0");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("controllers[0].k1"));
+    let msg = e.to_string();
+    assert!(matches!(e, ScenarioError::UnknownKey { .. }), "{e:?}");
+    assert_eq!(
+        msg,
+        "line 11, column 1: unknown key `controllers[0].k1` (a controller of kind `smc` has: \
+         k, gamma, eta), did you mean `controllers[0].k`?"
+    );
+}
+
+#[test]
+fn ts_not_a_multiple_of_h() {
+    let text = BASE.replace("ts = 0.01", "ts = 0.01\nh = 0.003");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("timing.h"));
+    assert!(
+        e.to_string().contains("must be a whole multiple of h"),
+        "{e}"
+    );
+    // A true multiple is accepted and gives the substeps.
+    let ok = Scenario::from_toml_str(&BASE.replace("ts = 0.01", "ts = 0.01\nh = 0.002")).unwrap();
+    assert_eq!(ok.timing.substeps, 5);
+}
+
+#[test]
+fn substeps_and_h_together_are_rejected() {
+    let text = BASE.replace("ts = 0.01", "ts = 0.01\nh = 0.001\nsubsteps = 10");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("timing.h"));
+    assert!(e.to_string().contains("either `substeps` or `h`"), "{e}");
+}
+
+#[test]
+fn horizon_shorter_than_a_sample_period() {
+    let text = BASE.replace("t_end = 1.0", "t_end = 0.005");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("timing.t_end"));
+    assert_eq!(e.position(), Some((3, 9)));
+    assert!(
+        e.to_string().contains("shorter than one sample period"),
+        "{e}"
+    );
+}
+
+#[test]
+fn missing_required_pieces() {
+    let no_timing = BASE.replace("[timing]\nt_end = 1.0\nts = 0.01\n", "");
+    let e = parse_err(&no_timing);
+    assert!(matches!(e, ScenarioError::MissingKey { .. }), "{e:?}");
+    assert_eq!(e.path(), Some("timing"));
+
+    let no_ts = BASE.replace("ts = 0.01\n", "");
+    let e = parse_err(&no_ts);
+    assert_eq!(e.path(), Some("timing.ts"));
+    assert_eq!(e.position().map(|p| p.0), Some(2)); // the `[timing]` table
+
+    let no_reference = BASE.replace("[reference]\nkind = \"paper\"\n", "");
+    assert_eq!(parse_err(&no_reference).path(), Some("reference"));
+
+    let no_kind = BASE.replace("kind = \"smc\"\n", "");
+    assert_eq!(parse_err(&no_kind).path(), Some("controllers[0].kind"));
+
+    let step = BASE.replace("kind = \"paper\"", "kind = \"step\"\ntarget = 1.0");
+    assert_eq!(parse_err(&step).path(), Some("reference.time"));
+}
+
+#[test]
+fn empty_controller_list() {
+    let e = parse_err(
+        "controllers = []\n[timing]\nt_end = 1.0\nts = 0.01\n[reference]\nkind = \"paper\"\n",
+    );
+    assert!(matches!(e, ScenarioError::MissingKey { .. }), "{e:?}");
+    assert_eq!(e.path(), Some("controllers"));
+    let e = parse_err("[timing]\nt_end = 1.0\nts = 0.01\n[reference]\nkind = \"paper\"\n");
+    assert_eq!(e.path(), Some("controllers"));
+}
+
+#[test]
+fn duplicate_names_are_rejected() {
+    let text = BASE.replace("kind = \"nftsm\"", "kind = \"nftsm\"\nname = \"smc\"");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("controllers[1].name"));
+    assert!(
+        e.to_string().contains("already the name of controllers[0]"),
+        "{e}"
+    );
+}
+
+#[test]
+fn compensation_without_observer_is_rejected() {
+    let text = format!("{BASE}\n[observer]\nkind = \"none\"\n")
+        .replace("kind = \"smc\"", "kind = \"smc\"\ncompensate = true");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("controllers[0].compensate"));
+}
+
+#[test]
+fn noise_is_not_a_reference_and_needs_a_seed() {
+    let text = BASE.replace(
+        "kind = \"paper\"",
+        "kind = \"noise\"\nrms = 1.0\nomega_cutoff = 2.0\nseed = 1",
+    );
+    assert_eq!(parse_err(&text).path(), Some("reference.kind"));
+    let text = format!("{BASE}\n[disturbance]\nkind = \"noise\"\nrms = 1.0\nomega_cutoff = 2.0\n");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("disturbance.seed"));
+    assert!(e.to_string().contains("explicit seed"), "{e}");
+}
+
+#[test]
+fn mass_factor_with_explicit_mass_is_rejected() {
+    let text = format!("{BASE}\n[nominal]\nmass_factor = 0.8\nm1 = 3.0\n");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("nominal.mass_factor"));
+    let text = format!("{BASE}\n[nominal]\nmass_factor = 0.0\n");
+    assert_eq!(parse_err(&text).path(), Some("nominal.mass_factor"));
+}
+
+#[test]
+fn invalid_toml_gives_line_and_column() {
+    let e = parse_err("[timing\nt_end = 1.0\n");
+    assert!(matches!(e, ScenarioError::Syntax { line: 1, .. }), "{e:?}");
+    assert!(e.to_string().starts_with("line 1, column "), "{e}");
+}
+
+#[test]
+fn torque_limit_must_be_positive() {
+    let text = format!("{BASE}\n[limits]\ntorque = [10.0, -1.0]\n");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("limits.torque"));
+    assert!(e.to_string().contains("got -1"), "{e}");
+}
+
+#[test]
+fn missing_file_is_an_io_error() {
+    let e = Scenario::from_file("/nonexistent/scenario.toml").unwrap_err();
+    assert!(matches!(e, ScenarioError::Io { .. }), "{e:?}");
+}

@@ -1,0 +1,9 @@
+//! Integration tests of the scenario layer: the example files, the error messages, overrides,
+//! the round trip through TOML, runs, and a mutation test of the parser.
+
+mod errors;
+mod examples;
+mod fuzz;
+mod overrides;
+mod roundtrip;
+mod runs;
