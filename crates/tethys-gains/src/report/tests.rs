@@ -1,0 +1,132 @@
+//! Unit tests of the report: JSON fields, text, summary and errors.
+
+use super::*;
+
+fn notes18() -> Report {
+    check(
+        &GainBounds::new(1.0, 1.5, 0.2).unwrap(),
+        &Gains::new(1.0, 25.0, 1.0, 100.0).unwrap(),
+    )
+    .unwrap()
+}
+
+/// The JSON has the promised fields with the promised types.
+#[test]
+fn json_fields() {
+    for report in [
+        notes18(),
+        check(
+            &GainBounds::new(1.0, 1.0, 1.0).unwrap(),
+            &Gains::table1_start(),
+        )
+        .unwrap(),
+    ] {
+        let v: serde_json::Value = serde_json::from_str(&report.to_json().unwrap()).unwrap();
+        for key in ["conditions_10", "conditions_11"] {
+            let list = v[key].as_array().unwrap();
+            assert!(!list.is_empty());
+            for c in list {
+                assert!(c["name"].is_string() && c["holds"].is_boolean());
+                assert!(c["lhs"].is_number());
+                assert!(c["threshold"].is_number() || c["threshold"].is_null());
+            }
+        }
+        for key in ["omega_pd", "psi_pd", "q_pd", "all_hold"] {
+            assert!(v[key].is_boolean(), "{key}");
+        }
+        for key in ["omega_min_eig", "psi_min_eig"] {
+            assert!(v[key].is_number() || v[key].is_null(), "{key}");
+        }
+        assert_eq!(v["all_hold"].as_bool().unwrap(), report.all_hold);
+        assert_eq!(v["caveats"].as_array().unwrap().len(), CAVEATS.len());
+    }
+    let v: serde_json::Value = serde_json::from_str(&notes18().to_json().unwrap()).unwrap();
+    assert_eq!(v["all_hold"], true);
+    assert!(v["omega_min_eig"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["bounds"]["lambda_M"], 1.5);
+    assert!(v["rates"]["rho1"].as_f64().unwrap() > 0.0);
+}
+
+/// An undefined threshold is +∞ in the report and `null` in JSON.
+#[test]
+fn infinite_threshold_is_null_in_json() {
+    let r = check(
+        &GainBounds::new(1.0, 1.5, 0.2).unwrap(),
+        &Gains::new(1.0, 25.0, 0.5, 100.0).unwrap(),
+    )
+    .unwrap();
+    assert!(r.conditions_11[4].threshold.is_infinite());
+    let v: serde_json::Value = serde_json::from_str(&r.to_json().unwrap()).unwrap();
+    assert!(v["conditions_11"][4]["threshold"].is_null());
+    assert!(r.summary.iter().any(|l| l.contains("k1 must grow first")));
+}
+
+/// The text shows every part, and the rates with their provenance.
+#[test]
+fn text_sections() {
+    let text = notes18().render_text();
+    for needle in [
+        "Values used",
+        "lambda_m = 1, lambda_M = 1.5",
+        "Conditions (10), sufficient for Omega > 0: holds",
+        "Conditions (11), sufficient for Psi > 0: holds",
+        "Omega (after (19))",
+        "Psi (after (19))",
+        "Q of (22)-(23)",
+        "follows from (22)-(24), NOTES 18",
+        "(does not follow)",
+        "Minimal gains for alpha = 1",
+        "Summary",
+        "Caveats",
+        "Frozen gains",
+    ] {
+        assert!(text.contains(needle), "missing {needle:?} in\n{text}");
+    }
+    assert_eq!(text, notes18().to_string());
+}
+
+/// The certified case: rates exist and are ordered rho1 <= rho1_sharp; the printed rho1 differs
+/// from NOTES 18's by the factor 1/√λ_min(Ω).
+#[test]
+fn rates_relations() {
+    let r = notes18();
+    let rates = r.rates.unwrap();
+    let omega = r.omega_min_eig.unwrap();
+    assert!(rates.rho1 > 0.0 && rates.rho1 <= rates.rho1_sharp);
+    assert!((rates.rho1_printed / rates.rho1 - 1.0 / omega.sqrt()).abs() < 1e-12 / omega.sqrt());
+    assert!(rates.rho2 > 0.0);
+    assert!((rates.settling_time_bound(4.0) - 4.0 / rates.rho1).abs() < 1e-12 / rates.rho1);
+}
+
+/// Overflowing inputs are an error, not a report full of infinities.
+#[test]
+fn overflow_is_an_error() {
+    let err = check(
+        &GainBounds::new(1.0, 1.0, 1.0).unwrap(),
+        &Gains::new(1e200, 1e200, 1e200, 1e200).unwrap(),
+    )
+    .unwrap_err();
+    assert!(matches!(err, Error::NonFinite { .. }), "{err}");
+    assert!(
+        Report::new(
+            GainBounds::new(1.0, 1.0, 1.0).unwrap(),
+            None,
+            Gains::table1_switch(),
+            0.0
+        )
+        .is_err()
+    );
+}
+
+#[test]
+fn number_formatting() {
+    assert_eq!(num(0.5), "0.5");
+    assert_eq!(num(15.0), "15");
+    assert_eq!(num(9.0 / 7.0), "1.285714");
+    assert_eq!(num(1.616e25), "1.616e+25");
+    assert_eq!(num(0.0), "0");
+    assert_eq!(num(f64::INFINITY), "inf");
+    assert_eq!(sci(3.2e9), "3.20e+09");
+    assert_eq!(sci(2.7777e-5), "2.78e-05");
+    assert_eq!(sci(0.0), "0");
+}
