@@ -1,0 +1,81 @@
+//! `tethys check`: validate scenario and sweep files without simulating.
+
+use crate::cli::CheckArgs;
+use crate::error::CliError;
+use crate::load;
+use crate::overrides;
+use crate::report;
+use crate::sweep::spec;
+use crate::ui::Ui;
+use rayon::prelude::*;
+use std::path::Path;
+use tethys_scenario::Scenario;
+
+/// Checks one file; the line to print on success.
+fn check_file(file: &Path, set: &[overrides::Override]) -> Result<String, CliError> {
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| CliError::in_file(file, format!("cannot read the file: {e}")))?;
+    if spec::is_sweep(&text) {
+        let sweep = spec::parse(&text, file, set, None)?;
+        let runs = sweep.runs();
+        let invalid: Vec<(u64, String)> = (0..runs)
+            .into_par_iter()
+            .filter_map(|r| sweep.scenario(r, &sweep.values(r)).err().map(|e| (r, e)))
+            .collect();
+        if let Some((_, first)) = invalid.first() {
+            let more = match invalid.len() {
+                1 => String::new(),
+                n => format!(" ({} more invalid runs)", n - 1),
+            };
+            return Err(CliError::in_file(file, format!("{first}{more}")));
+        }
+        return Ok(format!(
+            "ok: {}: sweep `{}`: {runs} runs × {} controllers ({}), seed {}",
+            file.display(),
+            sweep.name,
+            sweep.controllers.len(),
+            sweep.controller_names().join(", "),
+            sweep.seed
+        ));
+    }
+    let scenario = Scenario::from_toml_str(&text).map_err(|e| load::file_error(file, &e))?;
+    let scenario = overrides::apply(scenario, set, file)?;
+    Ok(format!(
+        "ok: {}: scenario `{}`: {} controllers ({}); {}",
+        file.display(),
+        scenario.name.clone().unwrap_or_else(|| load::stem(file)),
+        scenario.controllers.len(),
+        scenario.controller_names().join(", "),
+        report::timing_line(&scenario)
+    ))
+}
+
+/// `tethys check`.
+///
+/// # Errors
+/// The file's error (one file), or a count of invalid files after printing each error.
+pub(crate) fn check(args: &CheckArgs, ui: Ui) -> Result<(), CliError> {
+    if let [file] = args.files.as_slice() {
+        let line = check_file(file, &args.set.set)?;
+        ui.print(&format!("{line}\n"));
+        return Ok(());
+    }
+    let mut failed = 0;
+    for file in &args.files {
+        match check_file(file, &args.set.set) {
+            Ok(line) => ui.print(&format!("{line}\n")),
+            Err(e) => {
+                failed += 1;
+                crate::print_error(&e);
+            }
+        }
+    }
+    if failed > 0 {
+        let verb = if failed == 1 { "is" } else { "are" };
+        return Err(CliError::input(format!(
+            "{failed} of {} files {verb} invalid",
+            args.files.len()
+        )));
+    }
+    Ok(())
+}

@@ -1,0 +1,347 @@
+//! The command-line grammar (clap derive): every subcommand, its flags and its help text.
+
+use crate::overrides::{Override, parse_set};
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+use tethys_gains::cli::GainsArgs;
+
+const MAIN_EXAMPLES: &str = "\
+Examples:
+  tethys scenario init --out my-arm.toml      write a commented scenario to edit
+  tethys check my-arm.toml                    validate it (no simulation)
+  tethys run scenarios/paper.toml --controller cnft-asta
+  tethys compare scenarios/paper.toml --set timing.T=5
+  tethys sweep scenarios/sweeps/sweep-mass.toml --threads 2
+  tethys gains --k1 15 --k2 0.1 --json
+
+Exit status: 0 success; 1 bad input (scenario or sweep file, an override, an output folder
+that cannot be written, a failed run); 2 a malformed command line.
+Scenario files: docs/scenarios.md. Examples: scenarios/*.toml.";
+
+const RUN_EXAMPLES: &str = "\
+Examples:
+  tethys run scenarios/paper.toml
+      runs the first controller (smc) of the paper scenario for T = 20 s
+  tethys run scenarios/paper.toml --controller cnft-asta --out results/proposed
+  tethys run my-arm.toml --set timing.T=2 --set nominal.mass_factor=0.8
+
+Writes into the output folder (default tethys-out/<scenario>/<controller>/):
+  trace.csv        one line per controller sample (t, q, dq, qd, e, u, s, dhat, dtrue, al, be)
+  metrics.json     every metric per joint, the outcome (stop reason), timing, scenario name
+  scenario.toml    the scenario exactly as run (overrides applied, defaults written out)
+  tracking.svg, control.svg, errors.svg, disturbance.svg, gains.svg (where they exist)
+The files appear only when the run and every file succeeded. A run that diverges is not an
+error: the summary and metrics.json say when and why it stopped.";
+
+const COMPARE_EXAMPLES: &str = "\
+Examples:
+  tethys compare scenarios/paper.toml
+      the four controllers of Table 2 under the same plant, reference and disturbance
+  tethys compare scenarios/mass-mismatch.toml --controller nftsm --controller cnft-asta
+  tethys compare my-arm.toml --set timing.T=5 --out results/compare
+
+Writes into the output folder (default tethys-out/<scenario>/compare/):
+  compare.md       Table 2 (IAE, RMSE, ECI per controller and link) and the other indices
+  compare.csv      one row per controller with every metric
+  compare.json     every run's outcome and metrics
+  trace_<name>.csv one trace per controller
+  scenario.toml    the scenario exactly as run
+  tracking.svg, control.svg, errors.svg, disturbance.svg, gains.svg: all controllers overlaid";
+
+const SWEEP_EXAMPLES: &str = "\
+Examples:
+  tethys sweep scenarios/sweeps/sweep-mass.toml
+  tethys sweep scenarios/sweeps/sweep-mass.toml --threads 2 --set timing.T=2
+  tethys sweep my-sweep.toml --shard 3/10 --out results     (one task of a Slurm array)
+  tethys sweep merge results/runs.shard-*-of-10.csv --out results/runs.csv
+
+The sweep file names a scenario and the keys to vary ([grid] lists, [monte_carlo]
+distributions); see the \"Sweeps\" section of docs/scenarios.md. Writes runs.csv (one row per
+run and controller: run index, parameter values, status, metrics), summary.md and summary.csv
+(mean, sd, min, p5, p50, p95, max of every metric per controller, over completed runs).
+The same seed gives the same rows, whatever --threads and --shard.
+
+Sharding: --shard I/N (0-based: I = 0 … N-1, as Slurm's $SLURM_ARRAY_TASK_ID) runs only the
+runs whose index ≡ I (mod N) and writes runs.shard-I-of-N.csv; `tethys sweep merge` joins
+the shard files and writes the summary.";
+
+const MERGE_EXAMPLES: &str = "\
+Examples:
+  tethys sweep merge out/runs.shard-0-of-2.csv out/runs.shard-1-of-2.csv --out out/runs.csv
+
+Checks that every file has the same header, that no (run, controller) row appears twice and
+that no run is missing (runs 0 … max, every controller; with shard file names, every shard;
+with --runs, exactly that many runs), sorts the rows by run index and writes FILE plus
+summary.md and summary.csv beside it. The merged file equals the unsharded runs.csv.";
+
+const GAINS_EXAMPLES: &str = "\
+Examples:
+  tethys gains                                  Table 1's gains (k1 = 15, k2 = 0.1)
+  tethys gains --k1 1 --k2 100 --alpha 1 --beta 25 --lambda-m 1 --lambda-M 1.5 --delta 0.2
+  tethys gains --edot-min 0.05 --edot-max 0.5 --json
+
+The same checker as `cargo xtask gains`. The exit status is 0 whether or not the gains pass,
+2 for bad input.";
+
+const INIT_EXAMPLES: &str = "\
+Examples:
+  tethys scenario init                        writes scenario.toml (every key, commented)
+  tethys scenario init --paper --out paper.toml
+  tethys scenario init --out -                prints the template";
+
+const CHECK_EXAMPLES: &str = "\
+Examples:
+  tethys check my-arm.toml
+  tethys check scenarios/*.toml
+  tethys check my-arm.toml --set 'controllers[0].k=30'
+
+Validates scenario files and sweep files (a sweep file has a top-level `scenario` key; every
+run of a sweep is checked) without simulating. Exit status 1 if any file is invalid.";
+
+/// Run, compare and sweep the paper's underwater-manipulator controllers on your own scenarios.
+///
+/// The controllers are the proposed CNFT-ASTA with its HOSTDO disturbance observer and the
+/// three sliding-mode baselines (SMC, NSM, NFTSM). The arm, the gains, the reference, the
+/// disturbance, the sensor and the timing come from a TOML scenario file.
+#[derive(Debug, Parser)]
+#[command(name = "tethys", version, after_help = MAIN_EXAMPLES)]
+pub(crate) struct Cli {
+    /// Print no notes and no progress bar (errors still go to stderr).
+    #[arg(long, short, global = true)]
+    pub(crate) quiet: bool,
+
+    /// What to do.
+    #[command(subcommand)]
+    pub(crate) command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub(crate) enum Command {
+    /// Run one controller of a scenario: trace, metrics, figures and a summary table.
+    #[command(after_help = RUN_EXAMPLES)]
+    Run(RunArgs),
+    /// Run every controller of a scenario under the same conditions and compare them (Table 2).
+    #[command(after_help = COMPARE_EXAMPLES)]
+    Compare(CompareArgs),
+    /// Run a grid or Monte Carlo sweep over scenario parameters, in parallel; or merge shards.
+    #[command(after_help = SWEEP_EXAMPLES)]
+    Sweep(SweepCommand),
+    /// Check the gain conditions (10)-(11) of Theorem 1 (the checker of `cargo xtask gains`).
+    #[command(after_help = GAINS_EXAMPLES)]
+    Gains(GainsArgs),
+    /// Scenario files: write a commented template or the paper's scenario.
+    #[command(subcommand)]
+    Scenario(ScenarioCommand),
+    /// Validate scenario or sweep files without running them.
+    #[command(after_help = CHECK_EXAMPLES)]
+    Check(CheckArgs),
+}
+
+/// `--set KEY=VALUE`, shared by the commands that read a scenario.
+#[derive(Clone, Debug, Default, Args)]
+pub(crate) struct SetArgs {
+    /// Override a numeric scenario key: `--set timing.T=0.5` (T is `timing.t_end`, Ts is
+    /// `timing.ts`), `--set nominal.mass_factor=0.8`, `--set 'controllers[3].k1=10'`,
+    /// `--set 'initial.q0[0]=0.3'` (quote keys with [ ] for the shell). Repeatable; applied in
+    /// order after the file is read.
+    #[arg(long = "set", value_name = "KEY=VALUE", value_parser = parse_set)]
+    pub(crate) set: Vec<Override>,
+}
+
+/// `tethys run`.
+#[derive(Debug, Args)]
+pub(crate) struct RunArgs {
+    /// The scenario file (TOML, see docs/scenarios.md).
+    #[arg(value_name = "SCENARIO.toml")]
+    pub(crate) scenario: PathBuf,
+
+    /// The output folder [default: tethys-out/<scenario>/<controller>/].
+    #[arg(long, short, value_name = "DIR")]
+    pub(crate) out: Option<PathBuf>,
+
+    /// The controller to run, by name [default: the first of the scenario].
+    #[arg(long, short, value_name = "NAME")]
+    pub(crate) controller: Option<String>,
+
+    /// Overrides.
+    #[command(flatten)]
+    pub(crate) set: SetArgs,
+
+    /// Do not draw the SVG figures.
+    #[arg(long)]
+    pub(crate) no_plots: bool,
+}
+
+/// `tethys compare`.
+#[derive(Debug, Args)]
+pub(crate) struct CompareArgs {
+    /// The scenario file (TOML, see docs/scenarios.md).
+    #[arg(value_name = "SCENARIO.toml")]
+    pub(crate) scenario: PathBuf,
+
+    /// The output folder [default: tethys-out/<scenario>/compare/].
+    #[arg(long, short, value_name = "DIR")]
+    pub(crate) out: Option<PathBuf>,
+
+    /// Compare only these controllers, by name (repeatable) [default: all, in file order].
+    #[arg(long = "controller", short, value_name = "NAME")]
+    pub(crate) controllers: Vec<String>,
+
+    /// Overrides.
+    #[command(flatten)]
+    pub(crate) set: SetArgs,
+
+    /// Do not draw the SVG figures.
+    #[arg(long)]
+    pub(crate) no_plots: bool,
+}
+
+/// `tethys sweep`: run a sweep file, or `tethys sweep merge`.
+#[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub(crate) struct SweepCommand {
+    /// `merge`.
+    #[command(subcommand)]
+    pub(crate) action: Option<SweepAction>,
+
+    /// Running a sweep file.
+    #[command(flatten)]
+    pub(crate) run: SweepArgs,
+}
+
+/// The subcommands of `tethys sweep`.
+#[derive(Debug, Subcommand)]
+pub(crate) enum SweepAction {
+    /// Merge shard files (`runs.shard-I-of-N.csv`) into one runs file and its summary.
+    #[command(after_help = MERGE_EXAMPLES)]
+    Merge(MergeArgs),
+}
+
+/// Running a sweep file.
+#[derive(Debug, Args)]
+pub(crate) struct SweepArgs {
+    /// The sweep file (TOML, see the "Sweeps" section of docs/scenarios.md).
+    #[arg(value_name = "SWEEP.toml", required = true)]
+    pub(crate) sweep: Option<PathBuf>,
+
+    /// The output folder [default: tethys-out/<sweep>/].
+    #[arg(long, short, value_name = "DIR")]
+    pub(crate) out: Option<PathBuf>,
+
+    /// Run only shard I of N (0-based, I = 0 … N-1): the runs whose index ≡ I (mod N).
+    #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+    pub(crate) shard: Option<Shard>,
+
+    /// Worker threads [default: one per core].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    pub(crate) threads: Option<u16>,
+
+    /// Replace the sweep file's `seed`.
+    #[arg(long, value_name = "SEED")]
+    pub(crate) seed: Option<u64>,
+
+    /// Record runs whose parameters make an invalid scenario as `invalid` rows instead of
+    /// stopping before any simulation.
+    #[arg(long)]
+    pub(crate) skip_invalid: bool,
+
+    /// Overrides of the swept scenario, applied after the sweep file's [set] table.
+    #[command(flatten)]
+    pub(crate) set: SetArgs,
+}
+
+/// `tethys sweep merge`.
+#[derive(Debug, Args)]
+pub(crate) struct MergeArgs {
+    /// The shard files to merge.
+    #[arg(value_name = "FILES", required = true)]
+    pub(crate) files: Vec<PathBuf>,
+
+    /// The merged runs file (summary.md and summary.csv are written beside it).
+    #[arg(long, short, value_name = "FILE")]
+    pub(crate) out: PathBuf,
+
+    /// The number of runs the sweep has (checks that none is missing at the end).
+    #[arg(long, value_name = "N")]
+    pub(crate) runs: Option<u64>,
+
+    /// Do not write summary.md and summary.csv.
+    #[arg(long)]
+    pub(crate) no_summary: bool,
+}
+
+/// Shard `index` of `count`, 0-based.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Shard {
+    /// I, from 0.
+    pub(crate) index: u64,
+    /// N ≥ 1.
+    pub(crate) count: u64,
+}
+
+/// Parses `I/N` with 0 ≤ I < N.
+pub(crate) fn parse_shard(text: &str) -> Result<Shard, String> {
+    let (i, n) = text
+        .split_once('/')
+        .ok_or_else(|| format!("expected I/N, for example 0/4 (got `{text}`)"))?;
+    let index: u64 = i
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{}` is not a shard index (0, 1, 2, …)", i.trim()))?;
+    let count: u64 = n
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{}` is not a shard count (1, 2, …)", n.trim()))?;
+    if count == 0 {
+        return Err("the shard count must be at least 1".to_owned());
+    }
+    if index >= count {
+        return Err(format!(
+            "shard {index} of {count} does not exist: shards are numbered from 0 to {} \
+             (0-based, like $SLURM_ARRAY_TASK_ID)",
+            count - 1
+        ));
+    }
+    Ok(Shard { index, count })
+}
+
+/// `tethys scenario …`.
+#[derive(Debug, Subcommand)]
+pub(crate) enum ScenarioCommand {
+    /// Write a commented example scenario (every key with its default), or the paper's.
+    #[command(after_help = INIT_EXAMPLES)]
+    Init(InitArgs),
+}
+
+/// `tethys scenario init`.
+#[derive(Debug, Args)]
+pub(crate) struct InitArgs {
+    /// Write the paper's reproduction scenario (scenarios/paper.toml) instead of the template.
+    #[arg(long)]
+    pub(crate) paper: bool,
+
+    /// The file to write (`-` for standard output) [default: scenario.toml, or paper.toml with
+    /// --paper].
+    #[arg(long, short, value_name = "FILE")]
+    pub(crate) out: Option<PathBuf>,
+
+    /// Overwrite the file if it exists.
+    #[arg(long)]
+    pub(crate) force: bool,
+}
+
+/// `tethys check`.
+#[derive(Debug, Args)]
+pub(crate) struct CheckArgs {
+    /// Scenario or sweep files.
+    #[arg(value_name = "FILE", required = true)]
+    pub(crate) files: Vec<PathBuf>,
+
+    /// Overrides, applied to every scenario.
+    #[command(flatten)]
+    pub(crate) set: SetArgs,
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,48 @@
+//! Tests of the command-line grammar.
+
+use super::*;
+use clap::CommandFactory;
+
+#[test]
+fn the_grammar_is_consistent() {
+    Cli::command().debug_assert();
+}
+
+#[test]
+fn shards_are_zero_based() {
+    assert_eq!(parse_shard("0/4"), Ok(Shard { index: 0, count: 4 }));
+    assert_eq!(parse_shard(" 3 / 4 "), Ok(Shard { index: 3, count: 4 }));
+    assert!(parse_shard("4/4").unwrap_err().contains("0-based"));
+    assert!(parse_shard("1/0").unwrap_err().contains("at least 1"));
+    assert!(parse_shard("a/2").is_err());
+    assert!(parse_shard("2").is_err());
+}
+
+#[test]
+fn sweep_takes_a_file_or_merge() {
+    let cli = Cli::try_parse_from(["tethys", "sweep", "s.toml", "--shard", "1/2"]).unwrap();
+    let Command::Sweep(s) = cli.command else {
+        panic!("not a sweep")
+    };
+    assert!(s.action.is_none());
+    assert_eq!(s.run.shard, Some(Shard { index: 1, count: 2 }));
+    let cli = Cli::try_parse_from([
+        "tethys", "sweep", "merge", "a.csv", "b.csv", "--out", "m.csv",
+    ])
+    .unwrap();
+    let Command::Sweep(s) = cli.command else {
+        panic!("not a sweep")
+    };
+    assert!(matches!(s.action, Some(SweepAction::Merge(ref m)) if m.files.len() == 2));
+    assert!(Cli::try_parse_from(["tethys", "sweep"]).is_err());
+}
+
+#[test]
+fn gains_embeds_the_checkers_arguments() {
+    let cli = Cli::try_parse_from(["tethys", "gains", "--k1", "2", "--json"]).unwrap();
+    let Command::Gains(g) = cli.command else {
+        panic!("not gains")
+    };
+    assert_eq!(g.k1, 2.0);
+    assert!(g.json);
+}

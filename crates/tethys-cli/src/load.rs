@@ -1,0 +1,101 @@
+//! Reading a scenario file for a command: parse, validate, apply `--set` overrides, and turn
+//! every failure into one line that starts with the file name.
+
+use crate::error::CliError;
+use crate::overrides::{self, Override};
+use std::path::Path;
+use tethys_scenario::{Scenario, ScenarioError};
+
+/// Reads and validates the scenario in `file`, then applies `overrides` in order.
+///
+/// # Errors
+/// `<file>: cannot read the file: …`, `<file>: line L, column C: …` for a bad file, or
+/// `<file>: --set K=V: …` for an override that does not fit.
+pub(crate) fn scenario(file: &Path, overrides: &[Override]) -> Result<Scenario, CliError> {
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| CliError::in_file(file, format!("cannot read the file: {e}")))?;
+    let scenario = Scenario::from_toml_str(&text).map_err(|e| {
+        if crate::sweep::spec::is_sweep(&text) {
+            CliError::in_file(
+                file,
+                format!(
+                    "{e}; this looks like a sweep file: run it with `tethys sweep {}`",
+                    file.display()
+                ),
+            )
+        } else {
+            file_error(file, &e)
+        }
+    })?;
+    overrides::apply(scenario, overrides, file)
+}
+
+/// The message for a scenario that could not be read or parsed.
+pub(crate) fn file_error(file: &Path, e: &ScenarioError) -> CliError {
+    match e {
+        ScenarioError::Io { message, .. } => {
+            CliError::in_file(file, format!("cannot read the file: {message}"))
+        }
+        other => CliError::in_file(file, other),
+    }
+}
+
+/// The index of the controller called `name` in `scenario`, with a hint when it is unknown.
+///
+/// # Errors
+/// `<file>: no controller named …` with the nearest name or the list of names.
+pub(crate) fn controller_index(
+    scenario: &Scenario,
+    name: &str,
+    file: &Path,
+) -> Result<usize, CliError> {
+    scenario.controller_index(name).ok_or_else(|| {
+        let names = scenario.controller_names();
+        let hint = match crate::error::suggest(name, names.iter().copied()) {
+            Some(s) => format!(", did you mean `{s}`?"),
+            None => format!(" (the scenario has: {})", names.join(", ")),
+        };
+        CliError::in_file(file, format!("no controller named `{name}`{hint}"))
+    })
+}
+
+/// The file stem of `file`, for default output folders (`scenarios/paper.toml` → `paper`).
+pub(crate) fn stem(file: &Path) -> String {
+    file.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| "scenario".to_owned())
+}
+
+/// A file-name-safe form of a controller name: ASCII letters, digits, `-`, `_` and `.` are
+/// kept, anything else becomes `_`.
+pub(crate) fn file_safe(name: &str) -> String {
+    let s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if s.is_empty() || s.starts_with('.') {
+        format!("_{s}")
+    } else {
+        s
+    }
+}
+
+/// File-name-safe names for every controller, unique (a clash gets `_<index>` appended).
+pub(crate) fn file_safe_names<'a>(names: impl IntoIterator<Item = &'a str>) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for (i, name) in names.into_iter().enumerate() {
+        let mut s = file_safe(name);
+        if out.contains(&s) {
+            s = format!("{s}_{i}");
+        }
+        out.push(s);
+    }
+    out
+}

@@ -1,0 +1,44 @@
+//! Tests of `--set` parsing.
+
+use super::*;
+
+#[test]
+fn set_parses_numbers_fractions_and_aliases() {
+    let o = parse_set("timing.T=0.5").unwrap();
+    assert_eq!(o.path, "timing.t_end");
+    assert_eq!(o.value, 0.5);
+    assert_eq!(parse_set("timing.Ts = 0.005").unwrap().path, "timing.ts");
+    assert_eq!(
+        parse_set("controllers[1].surface.lp=9/7").unwrap().value,
+        9.0 / 7.0
+    );
+    assert_eq!(parse_set("initial.q0[0]=-1e-1").unwrap().value, -0.1);
+}
+
+#[test]
+fn set_rejects_malformed_text() {
+    assert!(parse_set("timing.t_end").unwrap_err().contains("KEY=VALUE"));
+    assert!(parse_set("=1").unwrap_err().contains("empty"));
+    assert!(parse_set("a=abc").unwrap_err().contains("not a number"));
+    assert!(parse_set("a=1/0").unwrap_err().contains("denominator"));
+    assert!(parse_set("a=inf").unwrap_err().contains("finite"));
+}
+
+#[test]
+fn overrides_reach_the_scenario_and_errors_name_the_file() {
+    let file = Path::new("x.toml");
+    let s = apply(Scenario::paper(), &[parse_set("timing.T=2").unwrap()], file).unwrap();
+    assert_eq!(s.timing.t_end, 2.0);
+    let e = apply(
+        Scenario::paper(),
+        &[parse_set("timing.T=0.001").unwrap()],
+        file,
+    )
+    .unwrap_err();
+    assert!(
+        e.message.starts_with("x.toml: --set timing.T=0.001: "),
+        "{}",
+        e.message
+    );
+    assert!(e.message.contains("timing.t_end"), "{}", e.message);
+}
