@@ -35,6 +35,20 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     libm::sincos(x)
 }
 
+/// The sines and cosines of two angles, `((sin a, cos a), (sin b, cos b))`: the trigonometry of a
+/// two-link arm's joint angles in one call. Bit-identical to two [`sin_cos`] calls.
+///
+/// ```
+/// use tethys_core::math::{sin_cos, sin_cos_pair};
+/// let (a, b) = (0.3, -2.1);
+/// assert_eq!(sin_cos_pair(a, b), (sin_cos(a), sin_cos(b)));
+/// ```
+#[inline]
+#[must_use]
+pub fn sin_cos_pair(a: f64, b: f64) -> ((f64, f64), (f64, f64)) {
+    (sin_cos(a), sin_cos(b))
+}
+
 /// `x^y` for `x ≥ 0`.
 #[inline]
 #[must_use]

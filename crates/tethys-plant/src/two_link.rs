@@ -20,8 +20,7 @@ pub(crate) struct Trig {
 impl Trig {
     #[inline(always)]
     pub(crate) fn new(q: &Vector<2>) -> Self {
-        let (s1, c1) = math::sin_cos(q[0]);
-        let (s2, c2) = math::sin_cos(q[1]);
+        let ((s1, c1), (s2, c2)) = math::sin_cos_pair(q[0], q[1]);
         Self {
             c1,
             s2,
@@ -169,8 +168,10 @@ impl TwoLinkArm {
         let m11 = self.m11_const + 2.0 * self.h * t.c2;
         let m12 = self.m22 + self.h * t.c2;
         let det = self.mass_det_from(t);
-        // Written so that NaN fails the check.
-        if !(m11 > 0.0 && det > 0.0 && det.is_finite()) {
+        // Written so that NaN fails the check. `0 < det < ∞` is one unsigned comparison of the
+        // bits: +0, every negative number (sign bit set), +∞ and every NaN fall outside.
+        let det_positive_finite = det.to_bits().wrapping_sub(1) < f64::INFINITY.to_bits() - 1;
+        if !(m11 > 0.0 && det_positive_finite) {
             return Err(Error::MassMatrixNotPositiveDefinite);
         }
         let inv = 1.0 / det;

@@ -405,6 +405,20 @@ impl Disturbance<2> for DisturbanceSignal {
             }
         }
     }
+
+    /// Every signal a scenario file can describe is a function of time only, so the integrator
+    /// may reuse a stage's torque at a repeated stage time (bit-identical results).
+    fn is_state_independent(&self) -> bool {
+        match self {
+            Self::None(d) => Disturbance::<2>::is_state_independent(d),
+            Self::Paper(d) => Disturbance::<2>::is_state_independent(d),
+            Self::Constant(d) => d.is_state_independent(),
+            Self::Step(_) => true,
+            Self::Sines(d) => d.is_state_independent(),
+            Self::Noise(d) => d.is_state_independent(),
+            Self::PerJoint(joints) => joints.iter().all(Self::is_state_independent),
+        }
+    }
 }
 
 /// The sensor.

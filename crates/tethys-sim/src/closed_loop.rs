@@ -4,7 +4,7 @@
 use crate::config::{SimConfig, sample_time};
 use crate::disturbance::{Disturbance, NoDisturbance};
 use crate::error::SimError;
-use crate::integrate::{StageFailure, acceleration, rk4_step_from};
+use crate::integrate::{StageFailure, TorqueMemo, acceleration, rk4_step_from};
 use crate::recorder::Recorder;
 use crate::sample::Sample;
 use crate::sensor::{PerfectSensor, Sensor};
@@ -300,6 +300,8 @@ impl<P, M, O, C, D, S> ClosedLoop<P, M, O, C, D, S> {
         self.controller.reset();
 
         let mut x = x0;
+        // τ_edis of a state-independent disturbance, reused at equal stage times (bit for bit).
+        let mut memo = TorqueMemo::new(&self.disturbance);
         for k in 0..n {
             let t = sample_time(k, ts);
             let stop_at_sample = |reason| Outcome {
@@ -330,17 +332,29 @@ impl<P, M, O, C, D, S> ClosedLoop<P, M, O, C, D, S> {
                 reference: reference.sample(t),
                 disturbance: dhat,
             };
-            let tau = self.controller.step(&ctx)?;
+            // A controller whose own arithmetic overflows on finite input reports it as an error;
+            // in a closed loop that is divergence, not a failure of the set-up.
+            let tau = match self.controller.step(&ctx) {
+                Err(tethys_controllers::Error::NonFiniteOutput { .. }) => {
+                    return Ok(stop_at_sample(DivergenceReason::NonFiniteTorque));
+                }
+                other => other?,
+            };
             if !all_finite(&tau) {
                 return Ok(stop_at_sample(DivergenceReason::NonFiniteTorque));
             }
             let telemetry = self.controller.telemetry();
 
             // (3) The observer advances with y_k and τ_k.
-            self.observer.update(&measured, &tau, ts)?;
+            match self.observer.update(&measured, &tau, ts) {
+                Err(tethys_observers::Error::NonFiniteResult { .. }) => {
+                    return Ok(stop_at_sample(DivergenceReason::NonFiniteEstimate));
+                }
+                other => other?,
+            }
 
             // The record of Δ_true (NOTES 7); the true acceleration is RK4's first stage.
-            let tau_ext = self.disturbance.torque(t, &x);
+            let tau_ext = memo.torque(&self.disturbance, t, &x);
             if !all_finite(&tau_ext) {
                 return Ok(stop_at_sample(DivergenceReason::NonFiniteDisturbance));
             }
@@ -351,7 +365,7 @@ impl<P, M, O, C, D, S> ClosedLoop<P, M, O, C, D, S> {
                 .map_err(SimError::NominalModel)?;
 
             // (4) Integrate over [t_k, t_k + Ts) with τ_k held.
-            let integration = self.integrate_period(t, x, &tau, a_true, config);
+            let integration = self.integrate_period(t, x, &tau, a_true, config, &mut memo);
 
             // (5) Record the sample of t_k.
             if k % every == 0 {
@@ -404,6 +418,7 @@ impl<P, M, O, C, D, S> ClosedLoop<P, M, O, C, D, S> {
         tau: &Vector<N>,
         a1: Vector<N>,
         config: &SimConfig,
+        memo: &mut TorqueMemo<N>,
     ) -> Result<JointState<N>, Interrupted<N>>
     where
         P: Dynamics<N>,
@@ -417,11 +432,20 @@ impl<P, M, O, C, D, S> ClosedLoop<P, M, O, C, D, S> {
             let t_s = t_k + f64::from(j) * h;
             let t_end = t_s + h;
             if j > 0 {
-                a_first = acceleration(&self.plant, &self.disturbance, t_s, &x, tau)
+                a_first = acceleration(&self.plant, &self.disturbance, memo, t_s, &x, tau)
                     .map_err(|f| Interrupted::from_stage(f, t_end, x, t_s))?;
             }
-            let next = rk4_step_from(&self.plant, &self.disturbance, t_s, &x, tau, h, &a_first)
-                .map_err(|f| Interrupted::from_stage(f, t_end, x, t_s))?;
+            let next = rk4_step_from(
+                &self.plant,
+                &self.disturbance,
+                memo,
+                t_s,
+                &x,
+                tau,
+                h,
+                &a_first,
+            )
+            .map_err(|f| Interrupted::from_stage(f, t_end, x, t_s))?;
             if !next.is_finite() {
                 return Err(Interrupted::diverged(
                     t_end,

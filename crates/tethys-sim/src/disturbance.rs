@@ -8,19 +8,36 @@ use tethys_core::{JointState, Vector, math};
 
 /// The external torque `τ_edis(t, x)` of eq. (1), N·m, applied to the true plant only.
 ///
-/// The loop evaluates it at every RK4 stage time and stage state (NOTES 20), and once more at
+/// The loop uses its value at every RK4 stage time and stage state (NOTES 20), and at
 /// `(t_k, x_k)` for the record; that value is reused as the first stage of the period.
 /// Implementations must therefore be **pure**: randomness is drawn at construction from an
 /// explicit seed, never in [`torque`](Disturbance::torque), which must not allocate either.
 /// The trait is dyn-compatible.
+///
+/// A disturbance that depends on time only says so with
+/// [`is_state_independent`](Disturbance::is_state_independent); the integrator then evaluates
+/// it once per distinct stage time (bit for bit) instead of once per stage: the two middle
+/// stages of an RK4 step share `t + h/2`, and the last stage of a step usually shares its time
+/// with the first stage of the next. Since `torque` is pure, the trajectory is bit-identical
+/// either way.
 pub trait Disturbance<const N: usize> {
     /// `τ_edis` at time `t` (s) and true state `x`.
     fn torque(&self, t: f64, x: &JointState<N>) -> Vector<N>;
+
+    /// `true` only if [`torque`](Disturbance::torque) does not depend on the state `x`, so that
+    /// a value computed at `(t, x)` may be reused at `(t, x')` for the same `t` (same bits).
+    /// Default: `false` (every stage is evaluated).
+    fn is_state_independent(&self) -> bool {
+        false
+    }
 }
 
 impl<const N: usize, T: Disturbance<N> + ?Sized> Disturbance<N> for &T {
     fn torque(&self, t: f64, x: &JointState<N>) -> Vector<N> {
         (**self).torque(t, x)
+    }
+    fn is_state_independent(&self) -> bool {
+        (**self).is_state_independent()
     }
 }
 
@@ -31,6 +48,9 @@ pub struct NoDisturbance;
 impl<const N: usize> Disturbance<N> for NoDisturbance {
     fn torque(&self, _t: f64, _x: &JointState<N>) -> Vector<N> {
         Vector::zeros()
+    }
+    fn is_state_independent(&self) -> bool {
+        true
     }
 }
 
@@ -49,6 +69,9 @@ impl<const N: usize> Disturbance<N> for PaperDisturbance {
     fn torque(&self, t: f64, _x: &JointState<N>) -> Vector<N> {
         Vector::from_element(0.5 + 1.5 * math::sin(t))
     }
+    fn is_state_independent(&self) -> bool {
+        true
+    }
 }
 
 /// A constant external torque, N·m.
@@ -58,6 +81,9 @@ pub struct ConstantDisturbance<const N: usize>(pub Vector<N>);
 impl<const N: usize> Disturbance<N> for ConstantDisturbance<N> {
     fn torque(&self, _t: f64, _x: &JointState<N>) -> Vector<N> {
         self.0
+    }
+    fn is_state_independent(&self) -> bool {
+        true
     }
 }
 
@@ -94,6 +120,9 @@ impl<const N: usize> Disturbance<N> for SinusoidalDisturbance<N> {
             *out = series.value(t);
         }
         tau
+    }
+    fn is_state_independent(&self) -> bool {
+        true
     }
 }
 
@@ -190,6 +219,9 @@ impl<const N: usize> Disturbance<N> for BandLimitedNoise<N> {
             *out = series.value(t);
         }
         tau
+    }
+    fn is_state_independent(&self) -> bool {
+        true
     }
 }
 

@@ -47,8 +47,53 @@ where
     P: Dynamics<N> + ?Sized,
     D: Disturbance<N> + ?Sized,
 {
-    let a1 = acceleration(plant, disturbance, t, x, tau).map_err(|e| e.source)?;
-    rk4_step_from(plant, disturbance, t, x, tau, h, &a1).map_err(|e| e.source)
+    let mut memo = TorqueMemo::new(disturbance);
+    let a1 = acceleration(plant, disturbance, &mut memo, t, x, tau).map_err(|e| e.source)?;
+    rk4_step_from(plant, disturbance, &mut memo, t, x, tau, h, &a1).map_err(|e| e.source)
+}
+
+/// The last external torque of a state-independent disturbance
+/// ([`Disturbance::is_state_independent`]), keyed by the bits of its time: asked again at the
+/// same time, it returns the stored value instead of evaluating the disturbance. The disturbance
+/// is pure, so the value is the one a new evaluation would give, bit for bit. For a
+/// state-dependent disturbance it always evaluates.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TorqueMemo<const N: usize> {
+    enabled: bool,
+    /// The time of `torque`, as bits; `None` before the first evaluation.
+    t_bits: Option<u64>,
+    torque: Vector<N>,
+}
+
+impl<const N: usize> TorqueMemo<N> {
+    /// An empty memo for `disturbance`.
+    pub(crate) fn new<D: Disturbance<N> + ?Sized>(disturbance: &D) -> Self {
+        Self {
+            enabled: disturbance.is_state_independent(),
+            t_bits: None,
+            torque: Vector::zeros(),
+        }
+    }
+
+    /// `τ_edis(t, x)`, reused if the disturbance is state-independent and was last evaluated at
+    /// the same `t`.
+    #[inline]
+    pub(crate) fn torque<D: Disturbance<N> + ?Sized>(
+        &mut self,
+        disturbance: &D,
+        t: f64,
+        x: &JointState<N>,
+    ) -> Vector<N> {
+        if !self.enabled {
+            return disturbance.torque(t, x);
+        }
+        let bits = t.to_bits();
+        if self.t_bits != Some(bits) {
+            self.torque = disturbance.torque(t, x);
+            self.t_bits = Some(bits);
+        }
+        self.torque
+    }
 }
 
 /// A failed stage: the plant's error, and whether the stage's input was finite (if not, the run
@@ -60,9 +105,11 @@ pub(crate) struct StageFailure {
 }
 
 /// `q̈ = fd(q, q̇, τ + τ_edis(t, x))`.
+#[inline]
 pub(crate) fn acceleration<const N: usize, P, D>(
     plant: &P,
     disturbance: &D,
+    memo: &mut TorqueMemo<N>,
     t: f64,
     x: &JointState<N>,
     tau: &Vector<N>,
@@ -71,7 +118,7 @@ where
     P: Dynamics<N> + ?Sized,
     D: Disturbance<N> + ?Sized,
 {
-    let total = tau + disturbance.torque(t, x);
+    let total = tau + memo.torque(disturbance, t, x);
     plant
         .forward_dynamics(&x.q, &x.qd, &total)
         .map_err(|source| StageFailure {
@@ -82,9 +129,12 @@ where
 
 /// The RK4 step with the first-stage acceleration `a1 = fd(x, τ + τ_edis(t, x))` given (the loop
 /// already computed it for the record of `Δ_true`).
+#[inline]
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn rk4_step_from<const N: usize, P, D>(
     plant: &P,
     disturbance: &D,
+    memo: &mut TorqueMemo<N>,
     t: f64,
     x: &JointState<N>,
     tau: &Vector<N>,
@@ -100,15 +150,15 @@ where
     let v1 = x.qd;
 
     let x2 = JointState::new(x.q + v1 * half, x.qd + a1 * half);
-    let a2 = acceleration(plant, disturbance, t_mid, &x2, tau)?;
+    let a2 = acceleration(plant, disturbance, memo, t_mid, &x2, tau)?;
     let v2 = x2.qd;
 
     let x3 = JointState::new(x.q + v2 * half, x.qd + a2 * half);
-    let a3 = acceleration(plant, disturbance, t_mid, &x3, tau)?;
+    let a3 = acceleration(plant, disturbance, memo, t_mid, &x3, tau)?;
     let v3 = x3.qd;
 
     let x4 = JointState::new(x.q + v3 * h, x.qd + a3 * h);
-    let a4 = acceleration(plant, disturbance, t + h, &x4, tau)?;
+    let a4 = acceleration(plant, disturbance, memo, t + h, &x4, tau)?;
     let v4 = x4.qd;
 
     let sixth = h / 6.0;

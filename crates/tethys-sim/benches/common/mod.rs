@@ -62,7 +62,10 @@ pub(crate) type Workload<C> = ClosedLoop<
 
 /// The loop with the true plant `plant`, the paper's arm as every nominal model, HOSTDO and
 /// `controller`, against the paper's disturbance.
-pub(crate) fn closed_loop<C: Controller<2>>(plant: UnderwaterTwoLink, controller: C) -> Workload<C> {
+pub(crate) fn closed_loop<C: Controller<2>>(
+    plant: UnderwaterTwoLink,
+    controller: C,
+) -> Workload<C> {
     ClosedLoop::new(plant, arm(), hostdo(), controller).with_disturbance(PaperDisturbance)
 }
 

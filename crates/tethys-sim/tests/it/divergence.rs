@@ -130,6 +130,39 @@ fn a_controller_error_is_an_err_with_the_samples_before_it() {
 }
 
 #[test]
+fn a_controller_overflow_is_a_divergence_not_an_error() {
+    let config = SimConfig::new(1.0, 0.01, 2).unwrap();
+    let faulty = Faulty {
+        from_k: 4,
+        fault: Fault::Overflow,
+        k: 0,
+    };
+    let osc = Oscillator {
+        m: 1.0,
+        k: 1.0,
+        cubic: false,
+    };
+    let mut sim = ClosedLoop::new(osc, osc, NoObserver::<1>::new(), faulty);
+    let mut trace: Vec<Sample<1>> = Vec::new();
+    let outcome = sim
+        .run(
+            &ConstantReference(Vector::zeros()),
+            JointState::zeros(),
+            &config,
+            &mut trace,
+        )
+        .unwrap();
+    assert_eq!(
+        outcome.stop,
+        StopReason::Diverged {
+            t: 4.0 * 0.01,
+            reason: DivergenceReason::NonFiniteTorque
+        }
+    );
+    assert_eq!(trace.len(), 4);
+}
+
+#[test]
 fn non_finite_estimate_disturbance_and_measurement_are_typed_stops() {
     let config = SimConfig::new(1.0, 0.01, 2).unwrap();
     let osc = Oscillator {

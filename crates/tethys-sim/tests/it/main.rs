@@ -3,6 +3,7 @@
 mod determinism;
 mod divergence;
 mod dtrue;
+mod memo;
 mod mocks;
 mod order;
 mod paper;

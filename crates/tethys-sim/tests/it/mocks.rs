@@ -196,6 +196,8 @@ impl<const N: usize> Controller<N> for Zero {
 pub(crate) enum Fault {
     Nan,
     Error,
+    /// The controller's own arithmetic overflows (`NonFiniteOutput`).
+    Overflow,
 }
 
 /// Zero torque until `from_k`, then NaN or an error.
@@ -216,6 +218,7 @@ impl<const N: usize> Controller<N> for Faulty {
         match self.fault {
             Fault::Nan => Ok(Vector::from_element(f64::NAN)),
             Fault::Error => Err(ControlError::NonFinite { what: "mock" }),
+            Fault::Overflow => Err(ControlError::NonFiniteOutput { what: "torque" }),
         }
     }
     fn reset(&mut self) {
