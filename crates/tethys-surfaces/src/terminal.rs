@@ -1,8 +1,8 @@
 //! The terminal surfaces: NSM (A3) and NFTSM (6), which share the velocity term `σ ė^[l/p]`.
 
-use crate::{Error, Exponent, SlidingSurface};
+use crate::{Error, Exponent, SlidingSurface, SurfaceValue};
 use tethys_core::math::abs_pow_vec;
-use tethys_core::{TrackingError, Vector, sig_vec};
+use tethys_core::{TrackingError, Vector};
 
 /// The velocity term `σ ė^[r]` shared by both terminal surfaces, with `1 < r < 2`.
 ///
@@ -31,19 +31,27 @@ impl VelocityTerm {
         }
     }
 
-    /// `σ ė^[r]`.
-    fn value<const N: usize>(&self, ed: &Vector<N>) -> Vector<N> {
-        self.sigma * sig_vec(ed, self.exponent.ratio())
+    /// `|ė|^{l/p−1}` per joint: the one `pow` per joint from which the velocity term's three
+    /// powers follow (`ė^[l/p] = ė ⊙ |ė|^{l/p−1}`, `ė^[2−l/p] = ė ⊘ |ė|^{l/p−1}`). Since
+    /// `0 < l/p − 1 < 1`, it is 0 only at `ė = 0` and never underflows otherwise.
+    fn slope_powers<const N: usize>(&self, ed: &Vector<N>) -> Vector<N> {
+        abs_pow_vec(ed, self.exponent.minus_one())
     }
 
-    /// `σ r |ė|^{r−1}`, the diagonal of `P` in eq. (13).
-    fn gain<const N: usize>(&self, ed: &Vector<N>) -> Vector<N> {
-        (self.sigma * self.exponent.ratio()) * abs_pow_vec(ed, self.exponent.minus_one())
+    /// `σ ė^[l/p]`, from the powers of [`slope_powers`](Self::slope_powers).
+    fn value<const N: usize>(&self, ed: &Vector<N>, powers: &Vector<N>) -> Vector<N> {
+        self.sigma * ed.component_mul(powers)
     }
 
-    /// `−(p / (σ l)) ė^[2−r]`: the acceleration for which `d/dt(σ ė^[r]) = −ė`.
-    fn drift_cancelling<const N: usize>(&self, ed: &Vector<N>) -> Vector<N> {
-        -self.inverse_gain * sig_vec(ed, self.exponent.two_minus())
+    /// `σ (l/p) |ė|^{l/p−1}`, the matrix `P` of eq. (13).
+    fn gain<const N: usize>(&self, powers: &Vector<N>) -> Vector<N> {
+        (self.sigma * self.exponent.ratio()) * powers
+    }
+
+    /// `−(p/(σ l)) ė^[2−l/p]`, which is 0 at `ė = 0`.
+    fn drift_cancelling<const N: usize>(&self, ed: &Vector<N>, powers: &Vector<N>) -> Vector<N> {
+        let two_minus = ed.zip_map(powers, |v, b| if b > 0.0 { v / b } else { 0.0 });
+        -self.inverse_gain * two_minus
     }
 }
 
@@ -108,15 +116,29 @@ impl Nsm {
 
 impl<const N: usize> SlidingSurface<N> for Nsm {
     fn value(&self, err: &TrackingError<N>) -> Vector<N> {
-        err.e + self.velocity.value(&err.ed)
+        err.e
+            + self
+                .velocity
+                .value(&err.ed, &self.velocity.slope_powers(&err.ed))
     }
 
     fn gain(&self, err: &TrackingError<N>) -> Vector<N> {
-        self.velocity.gain(&err.ed)
+        self.velocity.gain(&self.velocity.slope_powers(&err.ed))
     }
 
     fn equivalent_acceleration(&self, err: &TrackingError<N>) -> Vector<N> {
-        self.velocity.drift_cancelling(&err.ed)
+        self.velocity
+            .drift_cancelling(&err.ed, &self.velocity.slope_powers(&err.ed))
+    }
+
+    /// The three parts from one `pow` per joint; equal to calling them one by one.
+    fn evaluate(&self, err: &TrackingError<N>) -> SurfaceValue<N> {
+        let powers = self.velocity.slope_powers(&err.ed);
+        SurfaceValue {
+            s: err.e + self.velocity.value(&err.ed, &powers),
+            gain: self.velocity.gain(&powers),
+            equivalent_acceleration: self.velocity.drift_cancelling(&err.ed, &powers),
+        }
     }
 }
 
@@ -207,21 +229,62 @@ impl Nftsm {
     }
 }
 
+impl Nftsm {
+    /// `|e|^{φ−1}` per joint, from which `e^[φ] = e ⊙ |e|^{φ−1}` follows (one `pow` per joint).
+    fn position_powers<const N: usize>(&self, e: &Vector<N>) -> Vector<N> {
+        abs_pow_vec(e, self.phi - 1.0)
+    }
+
+    /// `e + σ1 e^[φ] + σ2 ė^[l/p]`, eq. (6).
+    fn value_from<const N: usize>(
+        &self,
+        err: &TrackingError<N>,
+        position: &Vector<N>,
+        velocity: &Vector<N>,
+    ) -> Vector<N> {
+        err.e + self.sigma1 * err.e.component_mul(position) + self.velocity.value(&err.ed, velocity)
+    }
+
+    /// The bracket of eq. (8): `d/dt(e + σ1 e^[φ]) = (1 + σ1 φ |e|^{φ−1}) ⊙ ė` cancelled through
+    /// the velocity term.
+    fn equivalent_from<const N: usize>(
+        &self,
+        ed: &Vector<N>,
+        position: &Vector<N>,
+        velocity: &Vector<N>,
+    ) -> Vector<N> {
+        let position_slope = position.map(|a| 1.0 + self.sigma1 * self.phi * a);
+        self.velocity
+            .drift_cancelling(ed, velocity)
+            .component_mul(&position_slope)
+    }
+}
+
 impl<const N: usize> SlidingSurface<N> for Nftsm {
     fn value(&self, err: &TrackingError<N>) -> Vector<N> {
-        err.e + self.sigma1 * sig_vec(&err.e, self.phi) + self.velocity.value(&err.ed)
+        let position = self.position_powers(&err.e);
+        let velocity = self.velocity.slope_powers(&err.ed);
+        self.value_from(err, &position, &velocity)
     }
 
     fn gain(&self, err: &TrackingError<N>) -> Vector<N> {
-        self.velocity.gain(&err.ed)
+        self.velocity.gain(&self.velocity.slope_powers(&err.ed))
     }
 
     fn equivalent_acceleration(&self, err: &TrackingError<N>) -> Vector<N> {
-        // d/dt(e + σ1 e^[φ]) = (1 + σ1 φ |e|^{φ−1}) ⊙ ė.
-        let position_slope =
-            abs_pow_vec(&err.e, self.phi - 1.0).map(|a| 1.0 + self.sigma1 * self.phi * a);
-        self.velocity
-            .drift_cancelling(&err.ed)
-            .component_mul(&position_slope)
+        let position = self.position_powers(&err.e);
+        let velocity = self.velocity.slope_powers(&err.ed);
+        self.equivalent_from(&err.ed, &position, &velocity)
+    }
+
+    /// The three parts from two `pow` per joint; equal to calling them one by one.
+    fn evaluate(&self, err: &TrackingError<N>) -> SurfaceValue<N> {
+        let position = self.position_powers(&err.e);
+        let velocity = self.velocity.slope_powers(&err.ed);
+        SurfaceValue {
+            s: self.value_from(err, &position, &velocity),
+            gain: self.velocity.gain(&velocity),
+            equivalent_acceleration: self.equivalent_from(&err.ed, &position, &velocity),
+        }
     }
 }

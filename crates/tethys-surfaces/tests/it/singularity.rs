@@ -16,6 +16,19 @@ proptest! {
         prop_assert!(v.gain.iter().all(|g| *g >= 0.0));
     }
 
+    /// `evaluate` shares the powers between `s`, the gain and `ë_eq`; it must give exactly what
+    /// the three methods give one by one (the trait's contract). The hand-computed cases in
+    /// `derivative.rs` check the values against the signed powers of Definition 1.
+    #[test]
+    fn evaluate_equals_the_three_parts(case in any_surface(), e in vector(), ed in vector()) {
+        let err = TrackingError::new(e, ed);
+        let surface = case.surface();
+        let v = surface.evaluate(&err);
+        prop_assert_eq!(v.s, surface.value(&err));
+        prop_assert_eq!(v.gain, surface.gain(&err));
+        prop_assert_eq!(v.equivalent_acceleration, surface.equivalent_acceleration(&err));
+    }
+
     #[test]
     fn every_output_is_finite_on_the_surface(case in any_surface(), e in vector()) {
         let ed = case.on_surface_velocity(&e);
