@@ -1,6 +1,6 @@
 //! Property 2: `Q` of (22)–(23) and the range of `P`.
 //!
-//! What is true (proved in the notes, `docs/drafts/gains-notes.md`): with `β > 0` and `k2 > 0`,
+//! What is true (proved in the notes, `docs/paper-notes.md`): with `β > 0` and `k2 > 0`,
 //! `Q(P) > 0` for every `P ∈ (0, 2λ_M]`, whatever `α ≥ 0` and `k1 ≥ 0` are: the upper-left block
 //! `A = (λ_M/2) u uᵀ + diag(2β, k2)`, `u = (α, k1)`, has `uᵀA⁻¹u < 2/λ_M`, so the Schur complement
 //! `P − P² uᵀA⁻¹u/4 > P (1 − P/(2λ_M)) ≥ 0`. Neither `α` nor `k1` matters. As `P → 0`,

@@ -180,8 +180,18 @@ fn summary(s: &mut String, r: &ReproResults) {
     let _ = writeln!(
         s,
         "\nGolden metrics (`{}`): {golden}.\n",
-        r.golden_path.display()
+        display_path(&r.golden_path)
     );
+}
+
+/// A path as a reader of the report would type it: relative to the workspace root where it lies
+/// inside it, so that the report does not name the machine it ran on.
+fn display_path(path: &std::path::Path) -> String {
+    let root = crate::workspace_root();
+    path.strip_prefix(&root)
+        .unwrap_or(path)
+        .display()
+        .to_string()
 }
 
 fn assumptions(s: &mut String) {
