@@ -72,3 +72,12 @@ pub use reaching::{ExponentialReaching, ReachingLaw, ReachingParams};
 pub use sliding_mode::{
     CnftAsta, ExponentialReachingSmc, Nftsmc, Nsmc, SlidingModeController, Smc,
 };
+
+/// Controller 2 (A3) under the paper's short name: the same type as [`Nsmc`]. Its surface is
+/// `tethys_surfaces::Nsm`; within code that imports both crates, `Nsmc` reads unambiguously.
+pub type Nsm<D, const N: usize> = Nsmc<D, N>;
+
+/// Controller 3 (A4)–(A6) under the paper's short name: the same type as [`Nftsmc`]. Its surface
+/// is `tethys_surfaces::Nftsm`; within code that imports both crates, `Nftsmc` reads
+/// unambiguously.
+pub type Nftsm<D, const N: usize> = Nftsmc<D, N>;

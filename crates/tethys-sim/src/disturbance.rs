@@ -149,7 +149,8 @@ impl<const N: usize> Disturbance<N> for SinusoidalDisturbance<N> {
 #[derive(Clone, Debug, PartialEq)]
 pub struct BandLimitedNoise<const N: usize> {
     seed: u64,
-    joints: [SineSeries; N],
+    /// The drawn sums of sines, evaluated as any other sinusoidal disturbance.
+    signal: SinusoidalDisturbance<N>,
 }
 
 impl<const N: usize> BandLimitedNoise<N> {
@@ -196,7 +197,10 @@ impl<const N: usize> BandLimitedNoise<N> {
             }
             *series = SineSeries::new(0.0, terms)?;
         }
-        Ok(Self { seed, joints })
+        Ok(Self {
+            seed,
+            signal: SinusoidalDisturbance::new(joints),
+        })
     }
 
     /// The seed the noise was drawn from.
@@ -208,17 +212,13 @@ impl<const N: usize> BandLimitedNoise<N> {
     /// The drawn series of each joint.
     #[must_use]
     pub fn joints(&self) -> &[SineSeries; N] {
-        &self.joints
+        self.signal.joints()
     }
 }
 
 impl<const N: usize> Disturbance<N> for BandLimitedNoise<N> {
-    fn torque(&self, t: f64, _x: &JointState<N>) -> Vector<N> {
-        let mut tau = Vector::<N>::zeros();
-        for (out, series) in tau.iter_mut().zip(self.joints.iter()) {
-            *out = series.value(t);
-        }
-        tau
+    fn torque(&self, t: f64, x: &JointState<N>) -> Vector<N> {
+        self.signal.torque(t, x)
     }
     fn is_state_independent(&self) -> bool {
         true

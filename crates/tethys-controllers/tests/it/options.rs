@@ -397,3 +397,13 @@ fn telemetry_reports_the_parts() {
     let sgn = tm.s.map(f64::signum);
     assert!((tm.tau_re + m.0 * (20.0 * tm.s + 2.1 * sgn)).amax() < 1e-13);
 }
+
+#[test]
+fn the_paper_short_names_are_the_same_controllers() {
+    let nsm: tethys_controllers::Nsm<_, 2> = tethys_controllers::Nsm::paper(arm());
+    let nftsm: tethys_controllers::Nftsm<_, 2> = tethys_controllers::Nftsm::paper(arm());
+    assert_eq!(*nsm.surface(), Nsm::paper());
+    assert_eq!(*nftsm.surface(), Nftsm::paper());
+    assert_eq!(*nsm.params(), *Nsmc::paper(arm()).params());
+    assert_eq!(*nftsm.params(), *Nftsmc::paper(arm()).params());
+}
