@@ -698,6 +698,22 @@ impl Scenario {
                 ),
             ));
         }
+        // The loop takes N = round(T/Ts) samples; a T between two multiples of Ts would silently
+        // run to the nearer one, so it is rejected (a relative slack of 1e-9 absorbs decimal
+        // round-off such as 0.3 / 0.01 = 29.999999999999996).
+        let periods = self.timing.t_end / self.timing.ts;
+        if periods.is_finite() && (periods - periods.round()).abs() > 1e-9 * periods.max(1.0) {
+            return Err(ScenarioError::invalid(
+                timing.key("t_end").render(),
+                format!(
+                    "T = {} s is not a whole number of sample periods Ts = {} s ({periods} periods); \
+                     the run would end at {} s",
+                    self.timing.t_end,
+                    self.timing.ts,
+                    periods.round() * self.timing.ts
+                ),
+            ));
+        }
         if self.timing.substeps == 0 {
             return Err(ScenarioError::invalid(
                 timing.key("substeps").render(),

@@ -207,6 +207,20 @@ fn horizon_shorter_than_a_sample_period() {
 }
 
 #[test]
+fn horizon_not_a_whole_number_of_sample_periods() {
+    let text = BASE.replace("t_end = 1.0", "t_end = 1.005");
+    let e = parse_err(&text);
+    assert_eq!(e.path(), Some("timing.t_end"));
+    assert!(
+        e.to_string().contains("not a whole number of sample periods"),
+        "{e}"
+    );
+    // Decimal round-off of an exact multiple is accepted (0.3 / 0.01 = 29.999999999999996).
+    let ok = BASE.replace("t_end = 1.0", "t_end = 0.3");
+    assert!(Scenario::from_toml_str(&ok).is_ok());
+}
+
+#[test]
 fn missing_required_pieces() {
     let no_timing = BASE.replace("[timing]\nt_end = 1.0\nts = 0.01\n", "");
     let e = parse_err(&no_timing);

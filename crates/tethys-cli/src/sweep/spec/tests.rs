@@ -71,11 +71,12 @@ fn monte_carlo_draws_depend_only_on_seed_and_draw_index() {
 #[test]
 fn linspace_and_aliases() {
     let spec = parse_text(&format!(
-        "{INLINE}\n[grid]\ntiming.T = {{ linspace = [0.05, 0.1, 3] }}\n"
+        "{INLINE}\n[grid]\ntiming.T = {{ linspace = [0.1, 0.2, 3] }}\n"
     ))
     .unwrap();
     assert_eq!(spec.parameters(), ["timing.t_end"]);
-    assert_eq!(spec.grid[0].values, [0.05, 0.07500000000000001, 0.1]);
+    // Every value is a whole number of sample periods (Ts = 0.01 s), as the scenario requires.
+    assert_eq!(spec.grid[0].values, [0.1, 0.15000000000000002, 0.2]);
 }
 
 #[test]
