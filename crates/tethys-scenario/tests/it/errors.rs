@@ -212,7 +212,8 @@ fn horizon_not_a_whole_number_of_sample_periods() {
     let e = parse_err(&text);
     assert_eq!(e.path(), Some("timing.t_end"));
     assert!(
-        e.to_string().contains("not a whole number of sample periods"),
+        e.to_string()
+            .contains("not a whole number of sample periods"),
         "{e}"
     );
     // Decimal round-off of an exact multiple is accepted (0.3 / 0.01 = 29.999999999999996).
