@@ -68,10 +68,10 @@ pub(crate) fn metric_cells(metrics: &Metrics<JOINTS>) -> Vec<Option<f64>> {
 pub(crate) fn metric_values(metrics: &Metrics<JOINTS>, name: &str) -> [Option<f64>; JOINTS] {
     let mut out = [None; JOINTS];
     for row in metrics.rows() {
-        if row.name == name {
-            if let Some(slot) = row.joint.checked_sub(1).and_then(|j| out.get_mut(j)) {
-                *slot = Some(row.value);
-            }
+        if row.name == name
+            && let Some(slot) = row.joint.checked_sub(1).and_then(|j| out.get_mut(j))
+        {
+            *slot = Some(row.value);
         }
     }
     out

@@ -544,12 +544,12 @@ fn check_shards(files: &[ShardFile]) -> Result<(), CliError> {
 /// Every run from 0 to the last (or to `runs − 1`) is there, each with every controller.
 fn check_complete(rows: &[(u64, &Vec<String>, &Path)], runs: Option<u64>) -> Result<(), CliError> {
     let last = rows.last().map(|(r, _, _)| *r);
-    if let (Some(n), Some(last)) = (runs, last) {
-        if last >= n {
-            return Err(CliError::input(format!(
-                "run {last} is beyond --runs {n} (runs are numbered from 0)"
-            )));
-        }
+    if let (Some(n), Some(last)) = (runs, last)
+        && last >= n
+    {
+        return Err(CliError::input(format!(
+            "run {last} is beyond --runs {n} (runs are numbered from 0)"
+        )));
     }
     let end = runs.or(last.map(|l| l + 1)).unwrap_or(0);
     let mut controllers: Vec<&str> = Vec::new();

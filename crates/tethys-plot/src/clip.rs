@@ -134,10 +134,10 @@ pub(crate) fn decimate_min_max(points: Vec<(f64, f64)>, max_points: usize) -> Ve
             }
         }
     }
-    if let Some(last) = points.last() {
-        if out.last() != Some(last) {
-            out.push(*last);
-        }
+    if let Some(last) = points.last()
+        && out.last() != Some(last)
+    {
+        out.push(*last);
     }
     out
 }

@@ -100,7 +100,7 @@ impl<R> EveryKth<R> {
 
 impl<const N: usize, R: Recorder<N>> Recorder<N> for EveryKth<R> {
     fn record(&mut self, sample: &Sample<N>) {
-        if sample.k % self.every == 0 {
+        if sample.k.is_multiple_of(self.every) {
             self.inner.record(sample);
         }
     }

@@ -298,10 +298,10 @@ pub(crate) fn parse(
             }
         },
     };
-    if let Some(e) = get("description") {
-        if !matches!(e.item.node, Node::String(_)) {
-            return Err(cx.at(&e.item.span, "`description` must be a string"));
-        }
+    if let Some(e) = get("description")
+        && !matches!(e.item.node, Node::String(_))
+    {
+        return Err(cx.at(&e.item.span, "`description` must be a string"));
     }
 
     // The scenario.

@@ -198,10 +198,10 @@ impl Summary {
             return;
         }
         for ((i, _), values) in layout.metrics.iter().zip(c.values.iter_mut()) {
-            if let Ok(v) = cell(*i).parse::<f64>() {
-                if v.is_finite() {
-                    values.push(v);
-                }
+            if let Ok(v) = cell(*i).parse::<f64>()
+                && v.is_finite()
+            {
+                values.push(v);
             }
         }
     }
