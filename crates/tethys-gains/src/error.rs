@@ -48,26 +48,18 @@ pub enum Error {
 
 /// `value` if it is finite and strictly positive, an [`Error::InvalidParameter`] otherwise.
 pub(crate) fn check_positive(name: &'static str, value: f64) -> Result<f64, Error> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value,
-            rule: "must be positive and finite",
-        })
-    }
+    tethys_core::Error::check_positive(name, value).map_err(|_| Error::InvalidParameter {
+        name,
+        value,
+        rule: "must be positive and finite",
+    })
 }
 
 /// `value` if it is finite and not negative, an [`Error::InvalidParameter`] otherwise.
 pub(crate) fn check_non_negative(name: &'static str, value: f64) -> Result<f64, Error> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value,
-            rule: "must be non-negative and finite",
-        })
-    }
+    tethys_core::Error::check_non_negative(name, value).map_err(|_| Error::InvalidParameter {
+        name,
+        value,
+        rule: "must be non-negative and finite",
+    })
 }

@@ -59,14 +59,10 @@ impl From<Error> for tethys_core::Error {
 impl Error {
     /// [`Error::InvalidParameter`] unless `value` is positive and finite.
     pub(crate) fn check_positive(name: &'static str, value: f64) -> Result<f64, Error> {
-        if value.is_finite() && value > 0.0 {
-            Ok(value)
-        } else {
-            Err(Error::InvalidParameter {
-                name,
-                value,
-                reason: "must be positive and finite",
-            })
-        }
+        tethys_core::Error::check_positive(name, value).map_err(|_| Error::InvalidParameter {
+            name,
+            value,
+            reason: "must be positive and finite",
+        })
     }
 }

@@ -61,35 +61,18 @@ impl SimError {
 
 /// `Ok(value)` if `value` is finite and strictly positive.
 pub(crate) fn check_positive(name: &'static str, value: f64) -> Result<f64, SimError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(SimError::invalid(
-            name,
-            value,
-            "must be positive and finite",
-        ))
-    }
+    tethys_core::Error::check_positive(name, value)
+        .map_err(|_| SimError::invalid(name, value, "must be positive and finite"))
 }
 
 /// `Ok(value)` if `value` is finite and not negative.
 pub(crate) fn check_non_negative(name: &'static str, value: f64) -> Result<f64, SimError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(SimError::invalid(
-            name,
-            value,
-            "must be non-negative and finite",
-        ))
-    }
+    tethys_core::Error::check_non_negative(name, value)
+        .map_err(|_| SimError::invalid(name, value, "must be non-negative and finite"))
 }
 
 /// `Ok(value)` if `value` is finite.
 pub(crate) fn check_finite(name: &'static str, value: f64) -> Result<f64, SimError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(SimError::invalid(name, value, "must be finite"))
-    }
+    tethys_core::Error::check_finite(name, value)
+        .map_err(|_| SimError::invalid(name, value, "must be finite"))
 }
