@@ -24,7 +24,7 @@ fuzz_target!(|data: &[u8]| {
         .and_then(|range| Report::for_operating_range(range, delta, gains, DEFAULT_MARGIN).ok());
     for r in check(&bounds, &gains).ok().into_iter().chain(from_range) {
         let _ = r.render_text();
-        let _ = r.to_json();
+        let _ = serde_json::to_string_pretty(&r);
         if r.certified {
             assert_eq!(r.verdict, Verdict::Certified);
             let min_eigs = [r.omega_min_eig, r.psi_min_eig];

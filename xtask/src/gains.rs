@@ -1,27 +1,41 @@
-//! `cargo xtask gains`: the Lyapunov gain-condition checker of `tethys-gains`.
+//! `cargo xtask gains [FLAGS]`: the Lyapunov gain-condition checker, which is `tethys gains`.
 //!
-//! The arguments are parsed by [`tethys_gains::cli::GainsArgs`], the same struct the `tethys`
-//! command line embeds. The exit status is 0 whether or not the gains pass, 2 for bad input.
+//! xtask stays small: it runs the `tethys` binary (`$CARGO run -p tethys-cli --bin tethys --
+//! gains <args>`) from the workspace root, so the flags, defaults and output are the command
+//! line's, parsed in one place (`tethys_cli::gains::GainsArgs`). The exit status is passed on:
+//! 0 whether or not the gains pass, 2 for bad input.
 
-use std::process::ExitCode;
-
-use clap::Parser;
-use tethys_gains::cli::GainsArgs;
+use std::path::Path;
+use std::process::{Command, ExitCode};
 
 pub(crate) fn main(args: &[String]) -> ExitCode {
-    let argv = std::iter::once("cargo xtask gains".to_owned()).chain(args.iter().cloned());
-    let parsed = match GainsArgs::try_parse_from(argv) {
-        Ok(parsed) => parsed,
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let status = Command::new(&cargo)
+        .current_dir(crate::workspace_root())
+        .args([
+            "run",
+            "--quiet",
+            "-p",
+            "tethys-cli",
+            "--bin",
+            "tethys",
+            "--",
+            "gains",
+        ])
+        .args(args)
+        .status();
+    match status {
+        Ok(status) => ExitCode::from(
+            status
+                .code()
+                .and_then(|c| u8::try_from(c).ok())
+                .unwrap_or(2),
+        ),
         Err(e) => {
-            // `--help` and `--version` also arrive here, with exit code 0.
-            let _ = e.print();
-            return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
-        }
-    };
-    match parsed.run(&mut std::io::stdout().lock()) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("cargo xtask gains: error: {e}");
+            eprintln!(
+                "cargo xtask gains: cannot run {}: {e}",
+                Path::new(&cargo).display()
+            );
             ExitCode::from(2)
         }
     }

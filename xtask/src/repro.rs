@@ -8,14 +8,8 @@
 //! 3: the reproduction failed). A relative `--out DIR` is taken relative to the directory
 //! `cargo xtask` was started from.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, ExitCode};
-
-/// The workspace root: the parent of this crate's manifest folder.
-fn workspace_root() -> PathBuf {
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    manifest.parent().unwrap_or(manifest).to_path_buf()
-}
 
 /// The arguments with relative paths after `--out` and `--golden` made absolute against the
 /// caller's directory (the child runs in the workspace root).
@@ -42,7 +36,7 @@ fn absolutize(args: &[String]) -> Vec<String> {
 
 pub(crate) fn main(args: &[String]) -> ExitCode {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let root = workspace_root();
+    let root = crate::workspace_root();
     let status = Command::new(&cargo)
         .current_dir(&root)
         .args(["run", "--release", "--quiet", "-p", "tethys-repro", "--"])

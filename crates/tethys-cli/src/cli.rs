@@ -1,9 +1,9 @@
 //! The command-line grammar (clap derive): every subcommand, its flags and its help text.
 
+use crate::gains::GainsArgs;
 use crate::overrides::{Override, parse_set};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
-use tethys_gains::cli::GainsArgs;
 
 const MAIN_EXAMPLES: &str = "\
 Examples:
@@ -122,7 +122,7 @@ Examples:
   tethys gains --k1 1 --k2 100 --alpha 1 --beta 25 --lambda-m 1 --lambda-M 1.5 --delta 0.2
   tethys gains --edot-min 0.05 --edot-max 0.5 --json
 
-The same checker as `cargo xtask gains`. The exit status is 0 whether or not the gains pass,
+`cargo xtask gains` runs this command. The exit status is 0 whether or not the gains pass,
 2 for bad input.";
 
 const INIT_EXAMPLES: &str = "\

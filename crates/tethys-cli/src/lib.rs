@@ -14,8 +14,8 @@
 //! - `tethys sweep SWEEP.toml [--shard I/N] [--threads N]`: a grid or Monte Carlo sweep over
 //!   any numeric scenario keys, in parallel, reproducible from its seed whatever the thread
 //!   count or sharding; `tethys sweep merge` joins shard files;
-//! - `tethys gains`: the gain-condition checker of (10)–(11), the very same
-//!   [`GainsArgs`](tethys_gains::cli::GainsArgs) as `cargo xtask gains`;
+//! - `tethys gains`: the gain-condition checker of (10)–(11) ([`gains::GainsArgs`]), which
+//!   `cargo xtask gains` runs;
 //! - `tethys scenario init [--paper]`: a commented template, or the paper's scenario;
 //! - `tethys check FILE…`: validation only.
 //!
@@ -89,6 +89,7 @@ mod check;
 mod cli;
 mod compare;
 mod error;
+pub mod gains;
 mod init;
 mod inspect;
 mod interrupt;

@@ -4,6 +4,7 @@
 use crate::error::CliError;
 use crate::overrides::{self, Override};
 use std::path::Path;
+use tethys_scenario::text::{did_you_mean, suggest};
 use tethys_scenario::{Scenario, ScenarioError};
 
 /// Reads and validates the scenario in `file`, then applies `overrides` in order.
@@ -56,10 +57,9 @@ pub(crate) fn controller_index(
 ) -> Result<usize, CliError> {
     scenario.controller_index(name).ok_or_else(|| {
         let names = scenario.controller_names();
-        let hint = match crate::error::suggest(name, names.iter().copied()) {
-            Some(s) => format!(", did you mean `{s}`?"),
-            None => format!(" (the scenario has: {})", names.join(", ")),
-        };
+        let hint = did_you_mean(suggest(name, names.iter().copied()), || {
+            format!(" (the scenario has: {})", names.join(", "))
+        });
         CliError::in_file(file, format!("no controller named `{name}`{hint}"))
     })
 }

@@ -24,6 +24,13 @@ fn all_metrics<const N: usize>() -> Metrics<N> {
         torque_total_variation: zero,
         torque_sign_reversals: [0; N],
         observer_error_rms: Some(zero),
+        disturbance_rms: zero,
+        observer_relative_error: Some(zero),
+        torque_hf_ratio: zero,
+        initial_abs_error: zero,
+        reaching_time: [Some(0.0); N],
+        state_min: Default::default(),
+        state_max: Default::default(),
     }
 }
 
@@ -92,6 +99,18 @@ pub(crate) fn metric_label(name: &str, transient: f64) -> String {
         "tau_total_variation" => "chattering: Σ|Δτ| (N·m)".to_owned(),
         "tau_sign_reversals" => "chattering: sign reversals of Δτ".to_owned(),
         "observer_error_rms" => format!("observer: RMS(Δ̂ − Δ), t ≥ {} s (rad/s²)", num(transient)),
+        "observer_relative_error" => {
+            format!("observer: RMS(Δ̂ − Δ) / RMS(Δ), t ≥ {} s", num(transient))
+        }
+        "disturbance_rms" => format!("RMS(Δ), t ≥ {} s (rad/s²)", num(transient)),
+        "tau_hf_ratio" => format!(
+            "chattering: high-frequency share of τ ({} s moving average)",
+            num(tethys_sim::SMOOTHING_WINDOW)
+        ),
+        "reaching_time" => format!(
+            "reaching time, |e| ≤ {}·|e(0)| (s)",
+            num(tethys_sim::REACHING_FRACTION)
+        ),
         other => other.to_owned(),
     }
 }

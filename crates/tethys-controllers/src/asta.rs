@@ -2,14 +2,18 @@
 //! adaptive gains of eq. (9).
 
 use crate::error::{check_non_negative, check_positive};
-use crate::{Error, ReachingLaw};
+use crate::{Error, NamedStates, ReachingLaw};
 use tethys_core::math::{norm, sqrt};
 use tethys_core::{Vector, normalized_pow, sign};
 
 /// How the adaptive gains `α`, `β` of eq. (9) are indexed (NOTES 11).
 ///
 /// Eq. (9) is written for a scalar `α` but is driven by `sign(|s_i| − ρ0)`, with an index `i`.
+///
+/// With the `serde` feature it is written `"per-joint"` or `"scalar"`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Adaptation {
     /// One pair `(α_i, β_i)` per joint, each driven by its own `|s_i|`. The default.
     #[default]
@@ -19,7 +23,11 @@ pub enum Adaptation {
 }
 
 /// Where `β` stands in the super-twisting integral of eq. (8) (NOTES 12).
+///
+/// With the `serde` feature it is written `"outside-integral"` or `"inside-integral"`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum BetaPlacement {
     /// As printed in eq. (8): `β(t) ∫₀ᵗ s/‖s‖ dτ`. The default.
     #[default]
@@ -33,6 +41,7 @@ pub enum BetaPlacement {
 /// `ω2` and `Φ2` are never given in the paper and are not needed: eq. (9) only uses their ratio
 /// through `κ` (NOTES 11).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct CnftAstaParams {
     /// `k1`, the gain of `s`, 1/s. Non-negative (positive in the paper).
     pub k1: f64,
@@ -379,8 +388,9 @@ impl<const N: usize> ReachingLaw<N> for AdaptiveSuperTwisting<N> {
         self.integral_s = Vector::zeros();
     }
 
-    fn adaptive_gains(&self) -> Option<(Vector<N>, Vector<N>)> {
-        Some((self.alpha, self.beta))
+    /// `alpha` and `beta`: `α` and `β` of eq. (9).
+    fn states(&self) -> NamedStates<N> {
+        NamedStates::new(&["alpha", "beta"], [self.alpha, self.beta])
     }
 
     fn compensates_disturbance_by_default(&self) -> bool {

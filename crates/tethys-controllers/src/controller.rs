@@ -19,6 +19,146 @@ pub struct ControlContext<const N: usize> {
     pub disturbance: Option<Vector<N>>,
 }
 
+/// The most named internal states one [`Telemetry`] can carry.
+pub const MAX_NAMED_STATES: usize = 4;
+
+/// A controller's named internal states at `t_k` (adaptive gains, integrals, …), each a vector
+/// with one entry per joint, for recorders, traces and plots.
+///
+/// A controller reports the same names, in the same order, at every step; CNFT-ASTA reports
+/// `alpha` and `beta`, its adaptive gains `α` and `β` of eq. (9), and the baselines report none.
+/// At most [`MAX_NAMED_STATES`] states fit, checked when the program is compiled, so building
+/// one never allocates or fails.
+///
+/// ```
+/// use tethys_controllers::NamedStates;
+/// use tethys_core::Vector;
+///
+/// let states = NamedStates::new(&["alpha", "beta"], [Vector::<2>::new(0.1, 0.2), Vector::<2>::zeros()]);
+/// assert_eq!(states.names(), ["alpha", "beta"]);
+/// assert_eq!(states.get("alpha"), Some(Vector::<2>::new(0.1, 0.2)));
+/// assert_eq!(states.get("gamma"), None);
+/// assert!(NamedStates::<2>::none().is_empty());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NamedStates<const N: usize> {
+    /// At most `MAX_NAMED_STATES` names; `values[names.len()..]` are zero.
+    names: &'static [&'static str],
+    values: [Vector<N>; MAX_NAMED_STATES],
+}
+
+impl<const N: usize> NamedStates<N> {
+    /// No named states.
+    #[must_use]
+    pub fn none() -> Self {
+        Self {
+            names: &[],
+            values: [Vector::zeros(); MAX_NAMED_STATES],
+        }
+    }
+
+    /// The states `values[i]` named `names[i]`; `K` must be at most [`MAX_NAMED_STATES`] (a
+    /// compile-time check).
+    #[must_use]
+    pub fn new<const K: usize>(names: &'static [&'static str; K], values: [Vector<N>; K]) -> Self {
+        const {
+            assert!(
+                K <= MAX_NAMED_STATES,
+                "at most MAX_NAMED_STATES named states"
+            )
+        };
+        let mut all = [Vector::zeros(); MAX_NAMED_STATES];
+        all[..K].copy_from_slice(&values);
+        Self { names, values: all }
+    }
+
+    /// `self`'s names with other values, for combining per-joint states; `values` beyond
+    /// `names.len()` must be zero.
+    pub(crate) fn with_values<const M: usize>(
+        &self,
+        values: [Vector<M>; MAX_NAMED_STATES],
+    ) -> NamedStates<M> {
+        NamedStates {
+            names: self.names,
+            values,
+        }
+    }
+
+    /// The names, in the controller's order.
+    #[must_use]
+    pub fn names(&self) -> &'static [&'static str] {
+        self.names
+    }
+
+    /// The values, in the order of [`names`](Self::names).
+    #[must_use]
+    pub fn values(&self) -> &[Vector<N>] {
+        &self.values[..self.names.len()]
+    }
+
+    /// The number of states.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+
+    /// `true` if there are no states.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+
+    /// The state called `name`, if there is one.
+    #[must_use]
+    pub fn get(&self, name: &str) -> Option<Vector<N>> {
+        self.iter().find(|(n, _)| *n == name).map(|(_, v)| v)
+    }
+
+    /// `(name, value)` pairs, in order.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static str, Vector<N>)> + '_ {
+        self.names.iter().copied().zip(self.values.iter().copied())
+    }
+
+    /// The same names with each value mapped by `f` (to another joint count, say).
+    #[must_use]
+    pub fn map<const M: usize>(
+        &self,
+        mut f: impl FnMut(&Vector<N>) -> Vector<M>,
+    ) -> NamedStates<M> {
+        let mut values = [Vector::<M>::zeros(); MAX_NAMED_STATES];
+        for (out, v) in values.iter_mut().zip(self.values()) {
+            *out = f(v);
+        }
+        NamedStates {
+            names: self.names,
+            values,
+        }
+    }
+}
+
+impl<const N: usize> NamedStates<N> {
+    /// `self`'s names, with `f(self_i, other_i)` for the `i`-th values (paired by position;
+    /// `other`'s names are not looked at): the elementwise minimum of two samples' states, say.
+    #[must_use]
+    pub fn zip_map(
+        &self,
+        other: &Self,
+        mut f: impl FnMut(&Vector<N>, &Vector<N>) -> Vector<N>,
+    ) -> Self {
+        let mut values = [Vector::<N>::zeros(); MAX_NAMED_STATES];
+        for ((out, a), b) in values.iter_mut().zip(self.values()).zip(&other.values) {
+            *out = f(a, b);
+        }
+        self.with_values(values)
+    }
+}
+
+impl<const N: usize> Default for NamedStates<N> {
+    fn default() -> Self {
+        Self::none()
+    }
+}
+
 /// What a controller computed at the last sample, for recording and plotting.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Telemetry<const N: usize> {
@@ -28,20 +168,19 @@ pub struct Telemetry<const N: usize> {
     pub tau_eq: Vector<N>,
     /// The reaching-law torque `τ_re`, N·m.
     pub tau_re: Vector<N>,
-    /// The adaptive gain `α` used at `t_k`, per joint, where the controller has one.
-    pub alpha: Option<Vector<N>>,
-    /// The adaptive gain `β` used at `t_k`, per joint, where the controller has one.
-    pub beta: Option<Vector<N>>,
+    /// The controller's named internal states used at `t_k` (for CNFT-ASTA `alpha` and `beta`,
+    /// the adaptive gains `α` and `β`).
+    pub states: NamedStates<N>,
 }
 
 impl<const N: usize> Default for Telemetry<N> {
+    /// Zeros and no named states.
     fn default() -> Self {
         Self {
             s: Vector::zeros(),
             tau_eq: Vector::zeros(),
             tau_re: Vector::zeros(),
-            alpha: None,
-            beta: None,
+            states: NamedStates::none(),
         }
     }
 }
@@ -94,20 +233,29 @@ pub trait Controller<const N: usize> {
     /// Default: stateless.
     fn reset(&mut self) {}
 
-    /// What the last [`step`](Controller::step) computed. Default: zeros and no gains.
+    /// What the last [`step`](Controller::step) computed. Default: zeros and no named states.
     fn telemetry(&self) -> Telemetry<N> {
         Telemetry::default()
     }
 }
 
-impl<const N: usize, T: Controller<N> + ?Sized> Controller<N> for &mut T {
-    fn step(&mut self, ctx: &ControlContext<N>) -> Result<Vector<N>, Error> {
-        (**self).step(ctx)
-    }
-    fn reset(&mut self) {
-        (**self).reset();
-    }
-    fn telemetry(&self) -> Telemetry<N> {
-        (**self).telemetry()
-    }
+/// Implements [`Controller`] for pointer types by forwarding to the pointee.
+macro_rules! forward_controller {
+    ($($pointer:ty),+) => {$(
+        impl<const N: usize, T: Controller<N> + ?Sized> Controller<N> for $pointer {
+            fn step(&mut self, ctx: &ControlContext<N>) -> Result<Vector<N>, Error> {
+                (**self).step(ctx)
+            }
+            fn reset(&mut self) {
+                (**self).reset();
+            }
+            fn telemetry(&self) -> Telemetry<N> {
+                (**self).telemetry()
+            }
+        }
+    )+};
 }
+
+forward_controller!(&mut T);
+#[cfg(feature = "alloc")]
+forward_controller!(alloc::boxed::Box<T>);

@@ -16,7 +16,9 @@
 //! Within a sample period the order is fixed (NOTES 21): `τ_k` is computed from `x_k` and the
 //! current integrals and gains, and only then do they advance by one forward-Euler step of `Ts`
 //! using `s_k`. Nothing allocates, and every output is finite or a typed [`Error`]. The crate is
-//! `no_std` (disable the default `std` feature).
+//! `no_std` (disable the default `std` feature); `alloc` (on with `std`) adds [`Controller`] for
+//! `Box<T>`, and `serde` (Serialize, Deserialize, no_std) covers [`CnftAstaParams`],
+//! [`ReachingParams`], [`Adaptation`] and [`BetaPlacement`], spelled as in scenario files.
 //!
 //! # Example
 //!
@@ -47,7 +49,7 @@
 //!     };
 //!     let tau = controller.step(&ctx)?;
 //!     // α is reported as used at t_k; it starts at α0 = 0 and grows at r0 = 0.5 while α ≤ α_m.
-//!     let alpha = controller.telemetry().alpha.unwrap();
+//!     let alpha = controller.telemetry().states.get("alpha").unwrap();
 //!     assert!((alpha[0] - 0.5 * ts * k as f64).abs() < 1e-15);
 //!     // Semi-implicit Euler for the unit masses (q̈ = τ).
 //!     state.qd += ts * tau;
@@ -59,6 +61,9 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
+
 mod asta;
 mod controller;
 mod error;
@@ -66,7 +71,7 @@ mod reaching;
 mod sliding_mode;
 
 pub use asta::{Adaptation, AdaptiveSuperTwisting, AstaJointGains, BetaPlacement, CnftAstaParams};
-pub use controller::{ControlContext, Controller, Telemetry};
+pub use controller::{ControlContext, Controller, MAX_NAMED_STATES, NamedStates, Telemetry};
 pub use error::Error;
 pub use reaching::{ExponentialReaching, PerJointLaw, ReachingLaw, ReachingParams};
 pub use sliding_mode::{

@@ -1,8 +1,9 @@
 //! The [`ReachingLaw`] trait and the exponential reaching law `k s + (γ + η) sgn(s)` of the
 //! baselines (A2), (A3) and (A6).
 
-use crate::Error;
+use crate::error::Error;
 use crate::error::{check_non_negative, check_positive};
+use crate::{MAX_NAMED_STATES, NamedStates};
 use tethys_core::{Vector, sign_vec};
 
 /// The reaching part of a sliding-mode law, in acceleration units: the controller applies
@@ -47,10 +48,12 @@ pub trait ReachingLaw<const N: usize> {
     /// Clears the states back to their initial values. Default: stateless.
     fn reset(&mut self) {}
 
-    /// The adaptive gains `(α, β)` as used by the next [`acceleration`](Self::acceleration), where
-    /// the law has them. Default: none.
-    fn adaptive_gains(&self) -> Option<(Vector<N>, Vector<N>)> {
-        None
+    /// The law's named internal states as used by the next
+    /// [`acceleration`](Self::acceleration) (for [`AdaptiveSuperTwisting`](crate::AdaptiveSuperTwisting)
+    /// its adaptive gains `alpha` and `beta`), reported in the controller's [`Telemetry`](crate::Telemetry).
+    /// Default: none.
+    fn states(&self) -> NamedStates<N> {
+        NamedStates::none()
     }
 
     /// Whether a controller built on this law subtracts the observer's `Δ̂` by default.
@@ -65,6 +68,7 @@ pub trait ReachingLaw<const N: usize> {
 /// Table 1 names them differently per controller (`k'0, k''0, k0`, …); all three baselines use
 /// the same values (NOTES 10), [`ReachingParams::paper`].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ReachingParams {
     /// The proportional gain `k`, 1/s. Non-negative.
     pub k: f64,
@@ -198,15 +202,19 @@ impl<L: ReachingLaw<1>, const N: usize> ReachingLaw<N> for PerJointLaw<L, N> {
     }
 
     /// The laws' gains gathered joint by joint, if every law has them.
-    fn adaptive_gains(&self) -> Option<(Vector<N>, Vector<N>)> {
-        let mut alpha = Vector::<N>::zeros();
-        let mut beta = Vector::<N>::zeros();
+    /// The first law's names; joint `i` of each state is law `i`'s value (all `N` laws are of
+    /// one type, so they name the same states).
+    fn states(&self) -> NamedStates<N> {
+        let Some(first) = self.laws.first() else {
+            return NamedStates::none();
+        };
+        let mut values = [Vector::<N>::zeros(); MAX_NAMED_STATES];
         for (i, law) in self.laws.iter().enumerate() {
-            let (a, b) = law.adaptive_gains()?;
-            alpha[i] = a[0];
-            beta[i] = b[0];
+            for (value, joint) in values.iter_mut().zip(law.states().values()) {
+                value[i] = joint[0];
+            }
         }
-        Some((alpha, beta))
+        first.states().with_values(values)
     }
 
     /// The first law's default (`false` for `N = 0`).

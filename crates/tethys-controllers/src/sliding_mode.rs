@@ -67,7 +67,7 @@ use tethys_surfaces::{Linear, Nftsm, Nsm, SlidingSurface};
 /// // s = ė + σ0 e = 0.1: τ = −σ0 ė − k s − (γ + η) = −2 − 2.1.
 /// let tau = smc.step(&ctx)?;
 /// assert!((tau[0] + 4.1).abs() < 1e-12);
-/// assert_eq!(smc.telemetry().alpha, None);
+/// assert!(smc.telemetry().states.is_empty());
 /// # Ok::<(), tethys_controllers::Error>(())
 /// ```
 #[derive(Clone, Debug)]
@@ -200,13 +200,11 @@ where
             return Err(Error::NonFiniteOutput { what: "torque" });
         }
         let (tau, clipped) = clip(&unclipped, self.torque_limit.as_ref());
-        let gains = self.law.adaptive_gains();
         let telemetry = Telemetry {
             s: surface.s,
             tau_eq,
             tau_re,
-            alpha: gains.map(|g| g.0),
-            beta: gains.map(|g| g.1),
+            states: self.law.states(),
         };
         Ok((tau, clipped, telemetry))
     }

@@ -2,8 +2,9 @@
 //! the disturbance bound `δ` (Assumption 4), or the operating range of `|ė_i|` they come from
 //! (NOTES 17), and the gains `α, β, k1, k2`.
 
-use serde::Serialize;
+use tethys_controllers::CnftAstaParams;
 use tethys_core::math::powf;
+use tethys_surfaces::Nftsm;
 
 use crate::error::{Error, check_non_negative, check_positive};
 
@@ -20,11 +21,12 @@ use crate::error::{Error, check_non_negative, check_positive};
 /// assert!(GainBounds::new(0.0, 1.0, 0.2).is_err()); // Assumption 3 needs λ_m > 0
 /// # Ok::<(), tethys_gains::Error>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct GainBounds {
-    #[serde(rename = "lambda_m")]
+    #[cfg_attr(feature = "serde", serde(rename = "lambda_m"))]
     lambda_min: f64,
-    #[serde(rename = "lambda_M")]
+    #[cfg_attr(feature = "serde", serde(rename = "lambda_M"))]
     lambda_max: f64,
     delta: f64,
 }
@@ -103,7 +105,8 @@ impl GainBounds {
 /// assert!(OperatingRange::new(1.0, 7.0 / 9.0, 0.01, 1.0).is_err()); // l/p must be in (1, 2)
 /// # Ok::<(), tethys_gains::Error>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct OperatingRange {
     sigma2: f64,
     lp: f64,
@@ -144,14 +147,16 @@ impl OperatingRange {
         })
     }
 
-    /// The documented default: Table 1's `σ2 = 1`, `l/p = 9/7` (NOTES 8), and
-    /// `|ė_i| ∈ [0.01, 1]` rad/s, a plausible range for the paper's reference trajectory, whose
-    /// velocity never exceeds 0.65 rad/s.
+    /// The documented default: Table 1's `σ2 = 1`, `l/p = 9/7` (NOTES 8), read from
+    /// [`Nftsm::paper`], and `|ė_i| ∈ [0.01, 1]` rad/s, a plausible range for the paper's
+    /// reference trajectory, whose velocity never exceeds 0.65 rad/s (the range is this
+    /// checker's own choice, not a parameter of the paper).
     #[must_use]
     pub fn paper_default() -> Self {
+        let surface = Nftsm::paper();
         Self {
-            sigma2: 1.0,
-            lp: 9.0 / 7.0,
+            sigma2: surface.sigma2(),
+            lp: surface.exponent().ratio(),
             edot_min: 0.01,
             edot_max: 1.0,
         }
@@ -221,7 +226,8 @@ impl OperatingRange {
 /// assert!(Gains::new(-1.0, 0.0, 1.0, 1.0).is_err());
 /// # Ok::<(), tethys_gains::Error>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Gains {
     alpha: f64,
     beta: f64,
@@ -244,27 +250,30 @@ impl Gains {
         })
     }
 
-    /// Table 1 at the start of the adaptation: `α = β = 0` (NOTES 11), `k1 = 15`, `k2 = 0.1`.
+    /// Table 1 at the start of the adaptation: `α = α0 = 0`, `β = β0 = 0` (NOTES 11),
+    /// `k1 = 15`, `k2 = 0.1`, read from [`CnftAstaParams::paper`].
     #[must_use]
     pub fn table1_start() -> Self {
+        let p = CnftAstaParams::paper();
         Self {
-            alpha: 0.0,
-            beta: 0.0,
-            k1: 15.0,
-            k2: 0.1,
+            alpha: p.alpha0,
+            beta: p.beta0,
+            k1: p.k1,
+            k2: p.k2,
         }
     }
 
-    /// Table 1 where the adaptation law (9) switches: `α = α_m = 0.5` and `β = 2κα = 0.5`
-    /// (`κ = 0.5`; with `α_0 = β_0 = 0`, `β = 2κα` holds throughout the ramp), `k1 = 15`,
-    /// `k2 = 0.1`.
+    /// Table 1 where the adaptation law (9) switches: `α = α_m = 0.5` and
+    /// `β = β0 + 2κ(α_m − α0) = 0.5` (`κ = 0.5`: `β̇ = 2κα̇` throughout the ramp from
+    /// `α0 = β0 = 0`), `k1 = 15`, `k2 = 0.1`, read from [`CnftAstaParams::paper`].
     #[must_use]
     pub fn table1_switch() -> Self {
+        let p = CnftAstaParams::paper();
         Self {
-            alpha: 0.5,
-            beta: 0.5,
-            k1: 15.0,
-            k2: 0.1,
+            alpha: p.alpha_m,
+            beta: p.beta0 + 2.0 * p.kappa * (p.alpha_m - p.alpha0),
+            k1: p.k1,
+            k2: p.k2,
         }
     }
 

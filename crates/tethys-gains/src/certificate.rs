@@ -1,7 +1,6 @@
 //! The rest of the Lyapunov certificate: `Q` of (22)–(23) over the whole range of `P`, and the
 //! rates `ρ1`, `ρ2` of (25).
 
-use serde::Serialize;
 use tethys_core::math::sqrt;
 
 use crate::bounds::{GainBounds, Gains};
@@ -18,7 +17,8 @@ use crate::matrices::{q_matrix, rows};
 /// `λ_min(Q) = min{λ_min(Q(λ_m)), λ_min(Q(λ_M))}` and
 /// `λ_max(Q) = max{λ_max(Q(λ_m)), λ_max(Q(λ_M))}`. The test `q_min_eig_is_concave_in_p` checks
 /// this against a fine grid.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct QRange {
     /// `Q(λ_m)`, by rows.
     pub matrix_at_lambda_min: [[f64; 3]; 3],
@@ -68,7 +68,8 @@ impl QRange {
 /// `λ_min(Ω)‖ζ‖²/‖s‖^{1/2} ≥ √λ_min(Q) λ_min(Ω)/λ_max(Q) · V1^{1/2}`: that is [`rho1`](Self::rho1)
 /// (NOTES 18). The printed `ρ1 = √(λ_min(Q) λ_min(Ω))/λ_max(Q)` puts `λ_min(Ω)` under the root; it
 /// does not follow, and it exceeds the supported rate whenever `λ_min(Ω) < 1`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Rates {
     /// `ρ1 = √λ_min(Q) · λ_min(Ω) / λ_max(Q)`: the rate that follows from (22)–(24) (NOTES 18).
     pub rho1: f64,

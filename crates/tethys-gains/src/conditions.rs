@@ -5,19 +5,19 @@
 //! (repeated as (21)). The `max{…}` in (11)'s `k1` bound is split into its two inequalities.
 //! Every inequality is strict.
 
-use serde::Serialize;
 use tethys_core::math::sqrt;
 
 use crate::bounds::{GainBounds, Gains};
 
 /// Which printed condition an inequality belongs to.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub enum Condition {
     /// Condition (10) = (20), sufficient for `Ω > 0`.
-    #[serde(rename = "(10)")]
+    #[cfg_attr(feature = "serde", serde(rename = "(10)"))]
     Ten,
     /// Condition (11) = (21), sufficient for `Ψ > 0`.
-    #[serde(rename = "(11)")]
+    #[cfg_attr(feature = "serde", serde(rename = "(11)"))]
     Eleven,
 }
 
@@ -33,7 +33,8 @@ impl Condition {
 }
 
 /// One strict inequality `gain > threshold` of (10) or (11), evaluated.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Inequality {
     /// The inequality as printed, in ASCII, for example
     /// `"beta > 4 alpha^2 lambda_M^4 / lambda_m^3"`.

@@ -17,11 +17,11 @@
 //! small relative error, so `λ_min(A)` has one too whenever `H` is well conditioned.
 
 use nalgebra::Matrix3;
-use serde::Serialize;
 use tethys_core::math::sqrt;
 
 /// The definiteness verdict on a symmetric 3×3 matrix `A`, with the numbers behind it.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Definiteness {
     /// All diagonal entries of `A` are positive.
     pub positive_diagonal: bool,

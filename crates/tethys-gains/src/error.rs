@@ -1,4 +1,4 @@
-//! The error type of the gain checker: invalid inputs, and failures to write a report.
+//! The error type of the gain checker: invalid or too extreme inputs.
 
 /// Errors of the gain checker.
 ///
@@ -50,12 +50,6 @@ pub enum Error {
         /// Its decimal exponent: the term is about `10^exponent`.
         exponent: i32,
     },
-    /// Writing the report failed.
-    #[error("could not write the report: {0}")]
-    Io(#[from] std::io::Error),
-    /// Serialising the report as JSON failed.
-    #[error("could not serialise the report as JSON: {0}")]
-    Json(#[from] serde_json::Error),
 }
 
 /// `value` if it is finite and strictly positive, an [`Error::InvalidParameter`] otherwise.

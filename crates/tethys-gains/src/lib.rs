@@ -12,11 +12,14 @@
 //! - the rates `ρ1`, `ρ2` of (25) ([`Rates`]), `ρ1` both as printed and as it follows from
 //!   (22)–(24) (NOTES 18);
 //! - the smallest gains for given bounds and `α` ([`minimal_gains`]);
-//! - a plain-language summary and the caveats, as text or JSON ([`Report`]).
+//! - a plain-language summary and the caveats, as text, or serialisable with the optional
+//!   `serde` feature ([`Report`]).
 //!
-//! [`cli::GainsArgs`] is the command line (`cargo xtask gains`), parsed once here so that other
-//! front ends embed the same struct. [`ReducedSystem`] is the reduced sliding dynamics (14) with
-//! `V1` of (16), for checking the certificate along trajectories.
+//! [`CheckInputs`] holds the inputs of the front ends (`tethys gains`, `cargo xtask gains`,
+//! Python's `check_gains`) and their defaults; the front ends parse their flags into it and
+//! write the report, as text or as JSON through `serde`. This crate does no I/O.
+//! [`ReducedSystem`] is the reduced sliding dynamics (14) with `V1` of (16), for checking the
+//! certificate along trajectories.
 //!
 //! # What the conditions certify, and what they do not
 //!
@@ -55,18 +58,17 @@
 //!     OperatingRange::paper_default(), 1.0, Gains::table1_switch(), 0.01)?;
 //! assert!(!table1.holds_10);
 //! assert!(table1.summary.iter().any(|line| line.contains("k2 = 0.1 is below the threshold")));
-//! let json: serde_json::Value = serde_json::from_str(&table1.to_json()?)?;
-//! assert_eq!(json["all_hold"], false);
+//! assert_eq!(table1, tethys_gains::CheckInputs::default().report()?);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 #![deny(missing_docs)]
 
 mod bounds;
 mod certificate;
-pub mod cli;
 mod conditions;
 mod definiteness;
 mod error;
+mod inputs;
 mod matrices;
 mod minimal;
 mod reduced;
@@ -82,6 +84,7 @@ pub use conditions::{
 };
 pub use definiteness::{Definiteness, check_positive_definite};
 pub use error::Error;
+pub use inputs::{CheckInputs, DEFAULT_DELTA};
 pub use matrices::{OmegaEntries, PsiEntries, q_matrix, rows};
 pub use minimal::{DEFAULT_MARGIN, MinimalGains, Threshold, minimal_gains};
 pub use reduced::{ReducedSystem, zeta};

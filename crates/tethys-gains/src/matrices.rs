@@ -1,10 +1,8 @@
 //! The matrices of the proof of Theorem 1: `Ω` and `Ψ` of (19), whose definiteness gives
 //! `V̇1 < 0`, and `Q` of (22)–(23), with `V1 = ζ̄ᵀ Q ζ̄`.
 
-use nalgebra::Matrix3;
-use serde::Serialize;
-
 use crate::bounds::{GainBounds, Gains};
+use nalgebra::Matrix3;
 
 /// The five distinct entries of `Ω`, exactly as printed after (19) (`Ω12 = 0`):
 ///
@@ -15,7 +13,8 @@ use crate::bounds::{GainBounds, Gains};
 /// - `Ω33 = (α/2) λ_m²`
 ///
 /// `Ω` multiplies `1/‖s‖^{1/2}` in (19): `V̇1 ≤ −ζᵀΩζ/‖s‖^{1/2} − ζᵀΨζ`, `ζ = (‖s‖^{1/2}, ‖s‖, ‖v‖)`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct OmegaEntries {
     /// `Ω11`.
     pub omega11: f64,
@@ -71,7 +70,8 @@ impl OmegaEntries {
 /// - `ψ22 = λ_m (k1 k2 + k1³ λ_M) − λ_M (k1² λ_M + 2 k2) δ`
 /// - `ψ23 = −k1² λ_M² − (k1/2) λ_M² δ`
 /// - `ψ33 = k1 λ_m²`
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct PsiEntries {
     /// `ψ11`.
     pub psi11: f64,

@@ -4,8 +4,6 @@
 //! `16 k1² λ_M⁴/λ_m³` grows with `k1`, while (11)'s bound blows up as `k1 ↓ 2 λ_M δ/λ_m`. So there
 //! is no simultaneous minimum; [`minimal_gains`] picks the `k1` that minimises the `k2` threshold.
 
-use serde::Serialize;
-
 use crate::bounds::{GainBounds, Gains};
 use crate::conditions::{
     beta_threshold_10, k1_threshold, k1_threshold_11_ratio, k1_threshold_11_sqrt, k2_threshold,
@@ -17,7 +15,8 @@ use crate::error::{Error, check_positive};
 pub const DEFAULT_MARGIN: f64 = 0.01;
 
 /// A strict lower bound on one gain, and a suggested value above it.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Threshold {
     /// The gain: `"beta"`, `"k1"` or `"k2"`.
     pub gain: &'static str,
@@ -31,7 +30,8 @@ pub struct Threshold {
 }
 
 /// The smallest `β`, `k1`, `k2` for given bounds and `α`, with suggested values.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct MinimalGains {
     /// The `α` they are computed for.
     pub alpha: f64,

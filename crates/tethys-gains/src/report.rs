@@ -5,8 +5,6 @@
 use core::fmt;
 use std::fmt::Write as _;
 
-use serde::Serialize;
-
 use crate::bounds::{GainBounds, Gains, OperatingRange};
 use crate::certificate::{QRange, Rates};
 use crate::conditions::{Inequality, conditions_10, conditions_11, names};
@@ -29,7 +27,8 @@ pub const CAVEATS: [&str; 4] = [
 ];
 
 /// A matrix of the certificate, its entries and its definiteness verdict.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct MatrixCheck<E> {
     /// The entries, as printed after (19).
     pub entries: E,
@@ -38,8 +37,9 @@ pub struct MatrixCheck<E> {
 }
 
 /// The overall verdict of a report.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Verdict {
     /// `Ω`, `Ψ` and `Q` are positive definite, and every number behind that and the rates (25)
     /// is a normal f64: the frozen-gain certificate exists.
@@ -57,7 +57,8 @@ pub enum Verdict {
 /// Serialised as JSON it has, among others, the fields `conditions_10`, `conditions_11` (lists of
 /// `{name, lhs, threshold, holds, …}`), `omega_pd`, `psi_pd`, `q_pd`, `omega_min_eig`,
 /// `psi_min_eig` (numbers or `null`) and `all_hold`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Report {
     /// The bounds used.
     pub bounds: GainBounds,
@@ -260,14 +261,6 @@ impl Report {
     /// Every inequality, (10) first.
     pub fn inequalities(&self) -> impl Iterator<Item = &Inequality> {
         self.conditions_10.iter().chain(self.conditions_11.iter())
-    }
-
-    /// The report as pretty-printed JSON.
-    ///
-    /// # Errors
-    /// [`Error::Json`] if serialisation fails.
-    pub fn to_json(&self) -> Result<String, Error> {
-        Ok(serde_json::to_string_pretty(self)?)
     }
 
     /// The report as text for a terminal (the same as its `Display`).

@@ -98,15 +98,20 @@ impl HostdoGains {
 }
 
 /// Which quantity [`Hostdo`] reports as the lumped-disturbance estimate `Δ̂` (NOTES 14).
+///
+/// With the `serde` feature it is written `"x3"` or `"x3+z2"`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum DisturbanceOutput {
     /// `Δ̂ = x̂3`, the observer's third state, which estimates `x3 = Δ` (the default).
     #[default]
+    #[cfg_attr(feature = "serde", serde(rename = "x3"))]
     ThirdState,
     /// `Δ̂ = x̂3 + z2 = x̂3 + ζ2 ε1^[1/2]`: the third state plus the correction that enters the
     /// `x̂2` equation alongside it. This is the negative of the paper's printed formula
     /// `Δ̂ = −ζ2 ε1^[1/2] + v1`. The `ε1` is that of the latest [`update`](Observer::update),
     /// one sample old when the controller reads it.
+    #[cfg_attr(feature = "serde", serde(rename = "x3+z2"))]
     ThirdStatePlusCorrection,
 }
 
@@ -264,6 +269,13 @@ impl<D: Dynamics<N>, const N: usize> Hostdo<D, N> {
         self.output
     }
 
+    /// The state estimate `(x̂1, x̂2)` (eq. (4)): position (rad) and velocity (rad/s). The closed
+    /// loop feeds the measured state back, never this one ([`Observer`]).
+    #[must_use]
+    pub fn estimate(&self) -> JointState<N> {
+        JointState::new(self.position, self.velocity)
+    }
+
     /// The full observer state `[x̂1, x̂2, x̂3, x̂4]`: position (rad), velocity (rad/s), lumped
     /// disturbance (rad/s²) and its rate (rad/s³).
     #[must_use]
@@ -394,10 +406,6 @@ impl<D: Dynamics<N>, const N: usize> Observer<N> for Hostdo<D, N> {
         self.disturbance_rate = disturbance_rate;
         self.innovation = epsilon1;
         Ok(())
-    }
-
-    fn estimate(&self) -> JointState<N> {
-        JointState::new(self.position, self.velocity)
     }
 
     /// `Δ̂` per [`DisturbanceOutput`]: `x̂3` (default) or `x̂3 + ζ2 ε1^[1/2]`.

@@ -1,9 +1,11 @@
 //! Observers for Tethys: the [`Observer`] trait, [`NoObserver`] and the higher-order
 //! super-twisting disturbance observer [`Hostdo`] of Section 3.1.
 //!
-//! An observer runs once per sample period, after the controller has read its estimate
-//! (NOTES 21). It sees only the measured state, the applied torque and its own nominal model,
-//! never the true plant.
+//! An observer runs once per sample period, after the controller has read its estimate `Δ̂`
+//! (NOTES 21); the controller's feedback is the measured state, never the observer's. It sees
+//! only the measured state, the applied torque and its own nominal model, never the true plant.
+//! The crate is `no_std` (disable the default `std` feature); `alloc` (on with `std`) adds
+//! [`Observer`] for `Box<T>`, and `serde` covers [`DisturbanceOutput`] (`"x3"`, `"x3+z2"`).
 //!
 //! # HOSTDO, eq. (4)–(5)
 //!
@@ -112,6 +114,9 @@
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
+
+#[cfg(feature = "alloc")]
+extern crate alloc;
 
 mod error;
 mod hostdo;

@@ -140,49 +140,58 @@ pub trait Dynamics<const N: usize> {
     }
 }
 
-impl<const N: usize, T: Dynamics<N> + ?Sized> Dynamics<N> for &T {
-    fn mass_matrix(&self, q: &Vector<N>) -> Matrix<N> {
-        (**self).mass_matrix(q)
-    }
-    fn coriolis_matrix(&self, q: &Vector<N>, qd: &Vector<N>) -> Matrix<N> {
-        (**self).coriolis_matrix(q, qd)
-    }
-    fn gravity(&self, q: &Vector<N>) -> Vector<N> {
-        (**self).gravity(q)
-    }
-    fn hydrodynamics(&self, q: &Vector<N>, qd: &Vector<N>) -> Vector<N> {
-        (**self).hydrodynamics(q, qd)
-    }
-    fn friction(&self, q: &Vector<N>, qd: &Vector<N>) -> Vector<N> {
-        (**self).friction(q, qd)
-    }
-    fn bias(&self, q: &Vector<N>, qd: &Vector<N>) -> Vector<N> {
-        (**self).bias(q, qd)
-    }
-    fn mass_and_bias(&self, q: &Vector<N>, qd: &Vector<N>) -> (Matrix<N>, Vector<N>) {
-        (**self).mass_and_bias(q, qd)
-    }
-    fn inverse_dynamics(&self, q: &Vector<N>, qd: &Vector<N>, qdd: &Vector<N>) -> Vector<N> {
-        (**self).inverse_dynamics(q, qd, qdd)
-    }
-    fn forward_dynamics(
-        &self,
-        q: &Vector<N>,
-        qd: &Vector<N>,
-        tau: &Vector<N>,
-    ) -> Result<Vector<N>, Error> {
-        (**self).forward_dynamics(q, qd, tau)
-    }
-    fn uses_trig_anchor(&self) -> bool {
-        (**self).uses_trig_anchor()
-    }
-    fn forward_dynamics_near(
-        &self,
-        anchor: &TrigAnchor<N>,
-        q: &Vector<N>,
-        qd: &Vector<N>,
-        tau: &Vector<N>,
-    ) -> Result<Vector<N>, Error> {
-        (**self).forward_dynamics_near(anchor, q, qd, tau)
-    }
+/// Implements [`Dynamics`] for pointer types by forwarding every method to the pointee.
+macro_rules! forward_dynamics {
+    ($($pointer:ty),+) => {$(
+        impl<const N: usize, T: Dynamics<N> + ?Sized> Dynamics<N> for $pointer {
+            fn mass_matrix(&self, q: &Vector<N>) -> Matrix<N> {
+                (**self).mass_matrix(q)
+            }
+            fn coriolis_matrix(&self, q: &Vector<N>, qd: &Vector<N>) -> Matrix<N> {
+                (**self).coriolis_matrix(q, qd)
+            }
+            fn gravity(&self, q: &Vector<N>) -> Vector<N> {
+                (**self).gravity(q)
+            }
+            fn hydrodynamics(&self, q: &Vector<N>, qd: &Vector<N>) -> Vector<N> {
+                (**self).hydrodynamics(q, qd)
+            }
+            fn friction(&self, q: &Vector<N>, qd: &Vector<N>) -> Vector<N> {
+                (**self).friction(q, qd)
+            }
+            fn bias(&self, q: &Vector<N>, qd: &Vector<N>) -> Vector<N> {
+                (**self).bias(q, qd)
+            }
+            fn mass_and_bias(&self, q: &Vector<N>, qd: &Vector<N>) -> (Matrix<N>, Vector<N>) {
+                (**self).mass_and_bias(q, qd)
+            }
+            fn inverse_dynamics(&self, q: &Vector<N>, qd: &Vector<N>, qdd: &Vector<N>) -> Vector<N> {
+                (**self).inverse_dynamics(q, qd, qdd)
+            }
+            fn forward_dynamics(
+                &self,
+                q: &Vector<N>,
+                qd: &Vector<N>,
+                tau: &Vector<N>,
+            ) -> Result<Vector<N>, Error> {
+                (**self).forward_dynamics(q, qd, tau)
+            }
+            fn uses_trig_anchor(&self) -> bool {
+                (**self).uses_trig_anchor()
+            }
+            fn forward_dynamics_near(
+                &self,
+                anchor: &TrigAnchor<N>,
+                q: &Vector<N>,
+                qd: &Vector<N>,
+                tau: &Vector<N>,
+            ) -> Result<Vector<N>, Error> {
+                (**self).forward_dynamics_near(anchor, q, qd, tau)
+            }
+        }
+    )+};
 }
+
+forward_dynamics!(&T);
+#[cfg(feature = "alloc")]
+forward_dynamics!(alloc::boxed::Box<T>);

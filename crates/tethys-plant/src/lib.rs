@@ -34,7 +34,8 @@
 //!
 //! The crate is `no_std` with `default-features = false` (the default features `std` and `urdf`,
 //! the std-only loader, are then off); all trigonometry goes through
-//! [`tethys_core::math`].
+//! [`tethys_core::math`]. Without std, `alloc` adds [`Dynamics`] for `Box<T>`, and `serde`
+//! (Serialize, Deserialize) covers [`TwoLinkParams`] and the chain's description types.
 //!
 //! # Example
 //!
@@ -64,6 +65,9 @@
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
+
+#[cfg(feature = "alloc")]
+extern crate alloc;
 
 mod anchor;
 pub mod chain;

@@ -29,6 +29,7 @@ use crate::Error;
 /// assert!(TwoLinkParams { g: -9.8, ..p }.validate().is_err());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TwoLinkParams {
     /// Mass of link 1, a point mass at its tip, kg.
     pub m1: f64,

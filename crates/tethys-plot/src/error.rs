@@ -1,8 +1,6 @@
 //! The error type of the plotting crate.
 
-use std::path::PathBuf;
-
-/// Why a figure could not be built, drawn or written.
+/// Why a figure could not be built or drawn.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum PlotError {
@@ -55,15 +53,6 @@ pub enum PlotError {
     /// The drawing backend failed.
     #[error("drawing failed: {0}")]
     Render(String),
-    /// The SVG file could not be written.
-    #[error("cannot write {path}: {source}")]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// The I/O error.
-        #[source]
-        source: std::io::Error,
-    },
 }
 
 impl PlotError {

@@ -12,7 +12,6 @@ use crate::error::PlotError;
 use crate::style::{LineKind, Rgb};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use std::path::Path;
 
 /// One line of a panel.
 #[derive(Clone, Debug, PartialEq)]
@@ -234,20 +233,6 @@ impl Figure {
             root.present().map_err(PlotError::render)?;
         }
         Ok(svg)
-    }
-
-    /// Writes the figure as an SVG file at `path` (the parent folder must exist).
-    ///
-    /// # Errors
-    ///
-    /// Those of [`to_svg`](Self::to_svg), and [`PlotError::Io`] if the file cannot be written.
-    pub fn write_svg(&self, path: impl AsRef<Path>) -> Result<(), PlotError> {
-        let path = path.as_ref();
-        let svg = self.to_svg()?;
-        std::fs::write(path, svg).map_err(|source| PlotError::Io {
-            path: path.to_path_buf(),
-            source,
-        })
     }
 }
 

@@ -4,7 +4,8 @@
 //! Two layers:
 //! - a general figure model, [`Figure`] (a title over rows of [`Panel`]s, each a chart of
 //!   labelled [`Curve`]s with axis labels and optional fixed ranges), rendered with plotters'
-//!   SVG backend ([`Figure::to_svg`], [`Figure::write_svg`]);
+//!   SVG backend into a string ([`Figure::to_svg`]); the caller writes the file (this crate does
+//!   no I/O);
 //! - builders from traces: labelled runs of [`tethys_sim::Sample`]s ([`Run`]) in, a figure out:
 //!   [`tracking_figure`] (Figure 3, `q` against `q_d`), [`torque_figure`] (Figure 4, `τ`),
 //!   [`error_figure`] (Figure 5, `e = q − q_d`), [`disturbance_figure`] (Figure 6, `Δ̂` against
@@ -17,7 +18,7 @@
 //! every panel clips its curves to its axis box in data coordinates, so a tight range never
 //! spills. Long curves are decimated by min–max buckets, which keeps the envelope. Each of the
 //! paper's controllers has a fixed colour ([`controller_color`]), the same in every figure.
-//! Nothing panics: an empty trace, a bad window or an unwritable path is a [`PlotError`].
+//! Nothing panics: an empty trace or a bad window is a [`PlotError`].
 //!
 //! No font files are needed: without plotters' `ttf` feature the SVG backend writes text as SVG
 //! `<text>` elements and estimates their width.
@@ -50,7 +51,8 @@
 //! # Ok::<(), tethys_plot::PlotError>(())
 //! ```
 //!
-//! From traces, `tracking_figure(&[Run::new("smc", &samples), …], &FigureOptions::paper(FigureKind::Tracking))?.write_svg("fig3.svg")?`.
+//! From traces, `tracking_figure(&[Run::new("smc", &samples), …], &FigureOptions::paper(FigureKind::Tracking))?.to_svg()?`,
+//! then `std::fs::write("fig3.svg", svg)` in the binary.
 #![deny(missing_docs)]
 
 mod clip;
@@ -64,5 +66,5 @@ pub use figure::{Curve, Figure, LegendPosition, Panel};
 pub use style::{LineKind, Rgb, controller_color};
 pub use traces::{
     FigureKind, FigureOptions, Run, Zoom, disturbance_figure, error_figure, figure, gains_figure,
-    torque_figure, tracking_figure, write_figure,
+    torque_figure, tracking_figure,
 };

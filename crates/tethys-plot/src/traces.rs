@@ -190,20 +190,6 @@ pub fn figure<const N: usize>(
     }
 }
 
-/// Builds the figure of `kind` and writes it as SVG to `path`.
-///
-/// # Errors
-///
-/// Those of [`figure`] and of [`Figure::write_svg`].
-pub fn write_figure<const N: usize>(
-    path: impl AsRef<std::path::Path>,
-    kind: FigureKind,
-    runs: &[Run<'_, N>],
-    options: &FigureOptions,
-) -> Result<(), PlotError> {
-    figure(kind, runs, options)?.write_svg(path)
-}
-
 /// Figure 3: `q_i` of every run against the reference `q_d,i` (of the first run, dashed black,
 /// drawn on top),
 /// one panel per joint; the zoom row shows the same in the zoom window.
@@ -351,13 +337,24 @@ pub fn disturbance_figure<const N: usize>(
     Ok(resized(figure, options))
 }
 
-/// Figure 7: the adaptive gains of every run that has them: `α` in the first panel and `β` in
-/// the second, one solid (joint 1) or dashed (joint 2, …) line per joint. The zoom row, if
-/// any, shows both in the zoom window.
+/// How a controller's named state is shown: CNFT-ASTA's `alpha` and `beta` as the paper's `α`
+/// and `β` (adaptive gains), any other by its name. Returns the symbol and the axis label.
+fn state_label(name: &str) -> (&str, String) {
+    match name {
+        "alpha" => ("α", "α (adaptive gain)".to_owned()),
+        "beta" => ("β", "β (adaptive gain)".to_owned()),
+        other => (other, other.to_owned()),
+    }
+}
+
+/// Figure 7: the controllers' named internal states (for CNFT-ASTA its adaptive gains, `α` in
+/// the first panel and `β` in the second) of every run that has any, one panel per state name
+/// in the order the runs name them, one solid (joint 1) or dashed (joint 2, …) line per joint.
+/// The zoom row, if any, shows them all in the zoom window.
 ///
 /// # Errors
 ///
-/// As [`tracking_figure`], and [`PlotError::MissingQuantity`] if no run has `α` and `β`.
+/// As [`tracking_figure`], and [`PlotError::MissingQuantity`] if no run has a named state.
 pub fn gains_figure<const N: usize>(
     runs: &[Run<'_, N>],
     options: &FigureOptions,
@@ -366,41 +363,37 @@ pub fn gains_figure<const N: usize>(
     let with_gains: Vec<(usize, &Run<'_, N>)> = runs
         .iter()
         .enumerate()
-        .filter(|(_, r)| {
-            r.samples
-                .iter()
-                .any(|s| s.telemetry.alpha.is_some() || s.telemetry.beta.is_some())
-        })
+        .filter(|(_, r)| r.samples.iter().any(|s| !s.telemetry.states.is_empty()))
         .collect();
-    if with_gains.is_empty() {
+    let mut names: Vec<&'static str> = Vec::new();
+    for (_, run) in &with_gains {
+        for s in run.samples {
+            for name in s.telemetry.states.names() {
+                if !names.contains(name) {
+                    names.push(name);
+                }
+            }
+        }
+    }
+    if names.is_empty() {
         return Err(PlotError::MissingQuantity {
             quantity: "adaptive gains α, β",
         });
     }
-    let gain_curves = |beta: bool| {
+    let state_curves = |state: &str| {
+        let (symbol, _) = state_label(state);
         let mut curves = Vec::new();
         for (index, run) in &with_gains {
             for i in 0..N {
-                let name = if beta { "β" } else { "α" };
                 let label = if N == 1 {
-                    format!("{} {name}", run.label)
+                    format!("{} {symbol}", run.label)
                 } else {
-                    format!("{} {name}{}", run.label, i + 1)
+                    format!("{} {symbol}{}", run.label, i + 1)
                 };
                 let curve = Curve::new(
                     label,
                     run.color_at(*index),
-                    optional_series(
-                        run.samples,
-                        |s| {
-                            if beta {
-                                s.telemetry.beta
-                            } else {
-                                s.telemetry.alpha
-                            }
-                        },
-                        i,
-                    ),
+                    optional_series(run.samples, |s| s.telemetry.states.get(state), i),
                 );
                 curves.push(if i == 0 { curve } else { curve.dashed() });
             }
@@ -408,15 +401,16 @@ pub fn gains_figure<const N: usize>(
         curves
     };
     let panels = |row: usize, range: Option<(f64, f64)>| -> Vec<Panel> {
-        [(false, "α"), (true, "β")]
-            .into_iter()
+        names
+            .iter()
             .enumerate()
-            .map(|(j, (beta, name))| {
+            .map(|(j, state)| {
+                let (symbol, axis) = state_label(state);
+                let letter = letter(row * names.len() + j);
                 let title = match range {
-                    None => format!("({}) {name}", letter(row * 2 + j)),
+                    None => format!("({letter}) {symbol}"),
                     Some((a, b)) => format!(
-                        "({}) {name}, t ∈ [{}, {}] s",
-                        letter(row * 2 + j),
+                        "({letter}) {symbol}, t ∈ [{}, {}] s",
                         window_label(a),
                         window_label(b)
                     ),
@@ -426,13 +420,8 @@ pub fn gains_figure<const N: usize>(
                 } else {
                     LegendPosition::LowerRight
                 };
-                let panel = Panel::new(
-                    title,
-                    "t (s)",
-                    format!("{name} (adaptive gain)"),
-                    gain_curves(beta),
-                )
-                .with_legend(legend);
+                let panel =
+                    Panel::new(title, "t (s)", axis, state_curves(state)).with_legend(legend);
                 match range {
                     Some((a, b)) => panel.with_x_range(a, b),
                     None => panel,

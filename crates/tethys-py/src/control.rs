@@ -255,15 +255,19 @@ impl Controller {
     }
 
     /// What the controller computed at its last step: a dict with `s` (the sliding variable),
-    /// `tau_eq`, `tau_re` and, for CNFT-ASTA, the adaptive gains `alpha` and `beta` (else None).
+    /// `tau_eq`, `tau_re` and `states`, the controller's named internal states (for CNFT-ASTA
+    /// `{"alpha": …, "beta": …}`, its adaptive gains; empty for the baselines).
     fn telemetry<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let t = self.inner.telemetry();
         let d = PyDict::new(py);
         d.set_item("s", to_py(py, &t.s))?;
         d.set_item("tau_eq", to_py(py, &t.tau_eq))?;
         d.set_item("tau_re", to_py(py, &t.tau_re))?;
-        d.set_item("alpha", t.alpha.map(|a| to_py(py, &a)))?;
-        d.set_item("beta", t.beta.map(|b| to_py(py, &b)))?;
+        let states = PyDict::new(py);
+        for (name, value) in t.states.iter() {
+            states.set_item(name, to_py(py, &value))?;
+        }
+        d.set_item("states", states)?;
         Ok(d)
     }
 }

@@ -257,19 +257,6 @@ impl Scenario {
     }
 }
 
-/// The metric names of the command line's `metrics.json`, in its order.
-const METRICS: [&str; 9] = [
-    "IAE",
-    "RMSE",
-    "ECI",
-    "int_abs_e",
-    "int_tau_sq",
-    "max_abs_e_after_transient",
-    "tau_total_variation",
-    "tau_sign_reversals",
-    "observer_error_rms",
-];
-
 /// The metrics of a run, kept joint-count free.
 struct MetricsData {
     samples: u64,
@@ -297,18 +284,18 @@ impl MetricsData {
         d.set_item("samples", self.samples)?;
         d.set_item("ts", self.ts)?;
         d.set_item("transient", self.transient)?;
-        for name in METRICS {
+        for name in tethys_sim::METRIC_NAMES {
             if name == "tau_sign_reversals" {
                 d.set_item(name, self.reversals.clone())?;
                 continue;
             }
-            let values: Vec<f64> = self
-                .rows
-                .iter()
-                .filter(|r| r.name == name)
-                .map(|r| r.value)
-                .collect();
-            if values.is_empty() {
+            let mut values: Vec<Option<f64>> = vec![None; self.reversals.len()];
+            for r in self.rows.iter().filter(|r| r.name == name) {
+                if let Some(slot) = r.joint.checked_sub(1).and_then(|j| values.get_mut(j)) {
+                    *slot = Some(r.value);
+                }
+            }
+            if values.iter().all(Option::is_none) {
                 d.set_item(name, py.None())?;
             } else {
                 d.set_item(name, values)?;
@@ -392,19 +379,16 @@ impl RunResult {
                 values: flat(&|s| s.dtrue),
             },
         ];
-        let mut states = Vec::new();
-        if samples.iter().any(|s| s.telemetry.alpha.is_some()) {
-            states.push(Series {
-                name: "alpha",
-                values: flat(&|s| s.telemetry.alpha.unwrap_or_else(Vector::zeros)),
-            });
-        }
-        if samples.iter().any(|s| s.telemetry.beta.is_some()) {
-            states.push(Series {
-                name: "beta",
-                values: flat(&|s| s.telemetry.beta.unwrap_or_else(Vector::zeros)),
-            });
-        }
+        let names = samples
+            .first()
+            .map_or(&[][..], |s| s.telemetry.states.names());
+        let states = names
+            .iter()
+            .map(|name| Series {
+                name,
+                values: flat(&|s| s.telemetry.states.get(name).unwrap_or_else(Vector::zeros)),
+            })
+            .collect();
         Self {
             name,
             kind,
@@ -530,8 +514,8 @@ impl RunResult {
         self.series(py, "disturbance_true")
     }
 
-    /// The controller's named internal states: for CNFT-ASTA `{"alpha": …, "beta": …}`, the
-    /// adaptive gains of (9) used at `t_k`; empty for the other controllers.
+    /// The controller's named internal states used at `t_k`: for CNFT-ASTA
+    /// `{"alpha": …, "beta": …}`, the adaptive gains of (9); empty for the other controllers.
     #[getter]
     fn states<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);

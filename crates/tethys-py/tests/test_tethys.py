@@ -104,10 +104,11 @@ def test_controller_and_observer_components() -> None:
     tau = c.step(0.0, 0.01, [0.15, 0.15], z, z, z, z)
     assert tau.shape == (2,) and np.all(np.isfinite(tau))
     tel = c.telemetry()
-    assert tel["alpha"] is not None and tel["s"].shape == (2,)
+    assert set(tel["states"]) == {"alpha", "beta"} and tel["s"].shape == (2,)
+    assert tel["states"]["alpha"].shape == (2,)
     c.reset()
     assert np.array_equal(c.step(0.0, 0.01, [0.15, 0.15], z, z, z, z), tau)
-    assert tethys.Controller.smc(arm).telemetry()["alpha"] is None
+    assert tethys.Controller.smc(arm).telemetry()["states"] == {}
     obs = tethys.Hostdo(arm)
     obs.reset(z, z)
     obs.update(z, z, tau, 0.01)

@@ -45,7 +45,7 @@ pub const ASSUMPTIONS: &[Assumption] = &[
                     closest to the paper's magnitudes, and the sensitivity sweep below shows how much the claims depend on them.",
         notes: "22",
         source: Source::Chosen,
-        pinned_by: "tethys-scenario `scenario_paper_is_the_reproduction_scenario_of_notes_22`; tests/repro.rs `golden_metrics_match`",
+        pinned_by: "tethys-scenario `scenario_paper_is_the_reproduction_scenario_of_notes_22`; tests/it/repro.rs `golden_metrics_match`",
     },
     Assumption {
         statement: "Reference q_d1 = q_d2 = sin(0.5t) + cos(0.15t) − 1 rad and disturbance τ_edis,1 = τ_edis,2 = 0.5 + 1.5 sin t N·m, as printed.",
@@ -133,7 +133,7 @@ pub const ASSUMPTIONS: &[Assumption] = &[
                     τ_edis evaluated at the stage times while τ is held.",
         notes: "20",
         source: Source::Chosen,
-        pinned_by: "tethys-sim `the_order_within_a_period_and_the_sample_and_stage_times`, `rk4_converges_at_fourth_order`; tests/repro.rs `halving_the_rk4_step_barely_changes_the_metrics`",
+        pinned_by: "tethys-sim `the_order_within_a_period_and_the_sample_and_stage_times`, `rk4_converges_at_fourth_order`; tests/it/repro.rs `halving_the_rk4_step_barely_changes_the_metrics`",
     },
     Assumption {
         statement: "Order within a period: measure x_k; compute τ_k from the current Δ̂, α, β and integrals; advance observer, α, β and the \
@@ -153,7 +153,7 @@ pub const ASSUMPTIONS: &[Assumption] = &[
         statement: "Steady state means t ≥ 2 s (max |e|, observer error): the default `metrics.transient` of the scenario files.",
         notes: "—",
         source: Source::Chosen,
-        pinned_by: "tests/repro.rs `observer_error_after_two_seconds_is_below_the_stated_bound`",
+        pinned_by: "tests/it/repro.rs `observer_error_after_two_seconds_is_below_the_stated_bound`",
     },
     Assumption {
         statement: "Claim thresholds, fixed before comparing with the paper: 'nearly overlaps' = rms(Δ̂−Δ) ≤ 10 % of rms(Δ); 'chattering-free' = \

@@ -366,13 +366,13 @@ fn checks(
         }
         ClaimId::FastestReaching => {
             for link in 0..2 {
-                if proposed.derived.initial_error[link] == 0.0 {
+                if proposed.metrics.initial_abs_error[link] == 0.0 {
                     continue;
                 }
                 for b in baselines {
                     let (p, q) = (
-                        proposed.derived.reaching_time[link],
-                        b.derived.reaching_time[link],
+                        proposed.metrics.reaching_time[link],
+                        b.metrics.reaching_time[link],
                     );
                     let passed = match (p, q) {
                         (Some(p), Some(q)) => p < q,
@@ -393,7 +393,7 @@ fn checks(
             }
         }
         ClaimId::ObserverOverlap => {
-            if let Some(rel) = proposed.derived.observer_relative_error {
+            if let Some(rel) = proposed.metrics.observer_relative_error {
                 for (link, rel) in rel.iter().enumerate() {
                     out.push(Check {
                         description: format!(
@@ -401,7 +401,7 @@ fn checks(
                             link + 1,
                             proposed.metrics.transient,
                             100.0 * rel,
-                            g(proposed.derived.dtrue_rms[link])
+                            g(proposed.metrics.disturbance_rms[link])
                         ),
                         passed: *rel <= OVERLAP_TOLERANCE,
                     });

@@ -24,7 +24,7 @@ pub const FIGURES: [(FigureKind, &str); 5] = [
 ///
 /// # Errors
 ///
-/// [`ReproError::Plot`] if a figure cannot be drawn or written.
+/// [`ReproError::Plot`] if a figure cannot be drawn, [`ReproError::Io`] if it cannot be written.
 pub fn write_figures(
     dir: &Path,
     experiment: &Experiment,
@@ -57,7 +57,8 @@ pub fn write_figures(
         let options = FigureOptions::paper(kind);
         let options = FigureOptions { title, ..options };
         let path = dir.join(file);
-        figure(kind, runs, &options)?.write_svg(&path)?;
+        let svg = figure(kind, runs, &options)?.to_svg()?;
+        std::fs::write(&path, svg).map_err(ReproError::io(&path))?;
         written.push(path);
     }
     Ok(written)

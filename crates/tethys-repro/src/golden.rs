@@ -86,7 +86,7 @@ impl GoldenController {
             tau_total_variation: pair(&m.torque_total_variation),
             tau_sign_reversals: m.torque_sign_reversals,
             observer_error_rms: m.observer_error_rms.as_ref().map(pair),
-            trace_hash: format!("{:#018x}", r.derived.trace_hash),
+            trace_hash: format!("{:#018x}", r.trace_hash),
         }
     }
 }

@@ -50,9 +50,7 @@ pub mod tables;
 
 pub use claims::{Check, ClaimId, ClaimResult, Verdict, judge};
 pub use error::ReproError;
-pub use experiment::{
-    ControllerResult, Derived, Experiment, REACHING_FRACTION, SMOOTHING_WINDOW, run_experiment,
-};
+pub use experiment::{ControllerResult, Experiment, run_experiment};
 pub use figures::{FIGURES, write_figures};
 pub use golden::{GoldenCheck, GoldenFile};
 pub use pipeline::{

@@ -170,7 +170,7 @@ fn write_traces(
 pub fn table1_gain_report() -> Result<tethys_gains::Report, ReproError> {
     Ok(tethys_gains::Report::for_operating_range(
         tethys_gains::OperatingRange::paper_default(),
-        tethys_gains::cli::DEFAULT_DELTA,
+        tethys_gains::DEFAULT_DELTA,
         tethys_gains::Gains::table1_switch(),
         tethys_gains::DEFAULT_MARGIN,
     )?)

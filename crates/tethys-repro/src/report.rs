@@ -6,7 +6,7 @@ use crate::assumptions::ASSUMPTIONS;
 use crate::claims::{
     CHATTER_FACTOR, ClaimId, ClaimResult, OVERLAP_TOLERANCE, PERCENT_TOLERANCE, Verdict, g,
 };
-use crate::experiment::{ControllerResult, Experiment, REACHING_FRACTION, SMOOTHING_WINDOW};
+use crate::experiment::{ControllerResult, Experiment};
 use crate::golden::{GoldenCheck, RELATIVE_TOLERANCE};
 use crate::paper;
 use crate::pipeline::{MISMATCH_MASS_FACTOR, ReproResults};
@@ -14,6 +14,7 @@ use crate::sweep::grid;
 use crate::tables;
 use std::fmt::Write as _;
 use tethys_scenario::ControllerKind;
+use tethys_sim::{REACHING_FRACTION, SMOOTHING_WINDOW};
 
 /// The entries of Table 2 where ours and the paper's differ by more than this factor are listed
 /// as disagreements.
@@ -213,8 +214,8 @@ fn assumptions(s: &mut String) {
     }
     let _ = writeln!(
         s,
-        "\nThe sweep keeps each run's samples only long enough to derive the observer, chattering and reaching \
-         indices, then drops them.\n"
+        "\nThe observer, chattering and reaching indices are accumulated sample by sample, as every run's \
+         metrics are; the sweep keeps each run's samples only long enough to hash them, then drops them.\n"
     );
 }
 
@@ -223,7 +224,14 @@ fn adaptation(s: &mut String, exp: &Experiment) {
     let Some(p) = exp.find(ControllerKind::CnftAsta, Some(true)) else {
         return;
     };
-    let (Some(alpha), Some(beta)) = (p.derived.alpha_range, p.derived.beta_range) else {
+    let range = |name: &str| {
+        let (lo, hi) = (
+            p.metrics.state_min.get(name)?,
+            p.metrics.state_max.get(name)?,
+        );
+        Some([(lo[0], hi[0]), (lo[1], hi[1])])
+    };
+    let (Some(alpha), Some(beta)) = (range("alpha"), range("beta")) else {
         return;
     };
     let _ = writeln!(

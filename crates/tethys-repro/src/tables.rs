@@ -183,12 +183,10 @@ pub fn indices_markdown(exp: &Experiment) -> String {
                 g(m.torque_total_variation[j]),
                 m.torque_sign_reversals[j],
                 per_second,
-                r.derived.torque_hf_ratio[j],
-                r.derived
-                    .observer_relative_error
+                m.torque_hf_ratio[j],
+                m.observer_relative_error
                     .map_or_else(|| "–".to_owned(), |v| format!("{:.2} %", 100.0 * v[j])),
-                r.derived.reaching_time[j]
-                    .map_or_else(|| "never / n/a".to_owned(), |t| format!("{t:.2}")),
+                m.reaching_time[j].map_or_else(|| "never / n/a".to_owned(), |t| format!("{t:.2}")),
             );
         }
     }

@@ -7,14 +7,13 @@ use crate::error::ScenarioError;
 use crate::model;
 use crate::path::KeyPath;
 use crate::schema::{
-    AdaptationSpec, BetaPlacementSpec, CnftAstaSpec, ControlLaw, ExponentSpec, JointValues,
-    ObserverOutput, ObserverSpec, PlantModel, PlantSpec, Scenario, SensorSpec, Signal, SurfaceSpec,
-    TorqueLimitSpec,
+    CnftAstaSpec, ControlLaw, ExponentSpec, JointValues, ObserverSpec, PlantModel, PlantSpec,
+    Scenario, SensorSpec, Signal, SurfaceSpec, TorqueLimitSpec,
 };
 use std::collections::HashMap;
 use tethys_controllers::{
-    Adaptation, AdaptiveSuperTwisting, AstaJointGains, BetaPlacement, CnftAstaParams,
-    ExponentialReaching, PerJointLaw, ReachingLaw, ReachingParams,
+    AdaptiveSuperTwisting, AstaJointGains, CnftAstaParams, ExponentialReaching, NamedStates,
+    PerJointLaw, ReachingLaw, ReachingParams,
 };
 use tethys_core::{JointState, Reference, TrackingError, Vector};
 use tethys_observers::{DisturbanceOutput, HostdoGains};
@@ -249,13 +248,7 @@ pub(crate) fn observer<const N: usize>(
                 *g = HostdoGains::new(z1[i], z2[i], z3[i], z4[i])
                     .map_err(|e| at_joint(observer_error(&path, &e), i, &given))?;
             }
-            let output = match h.output {
-                ObserverOutput::ThirdState => DisturbanceOutput::ThirdState,
-                ObserverOutput::ThirdStatePlusCorrection => {
-                    DisturbanceOutput::ThirdStatePlusCorrection
-                }
-            };
-            Ok(Some((gains, output)))
+            Ok(Some((gains, h.output)))
         }
     }
 }
@@ -376,11 +369,11 @@ impl<const N: usize> ReachingLaw<N> for LawChoice<N> {
         }
     }
 
-    fn adaptive_gains(&self) -> Option<(Vector<N>, Vector<N>)> {
+    fn states(&self) -> NamedStates<N> {
         match self {
-            Self::Exponential(l) => ReachingLaw::<N>::adaptive_gains(l),
-            Self::ExponentialPerJoint(l) => l.adaptive_gains(),
-            Self::Asta(l) => l.adaptive_gains(),
+            Self::Exponential(l) => ReachingLaw::<N>::states(l),
+            Self::ExponentialPerJoint(l) => l.states(),
+            Self::Asta(l) => l.states(),
         }
     }
 
@@ -423,14 +416,8 @@ fn cnft_params(p: &CnftAstaSpec) -> CnftAstaParams {
         kappa: p.kappa,
         alpha0: p.alpha0.get(0),
         beta0: p.beta0.get(0),
-        adaptation: match p.adaptation {
-            AdaptationSpec::PerJoint => Adaptation::PerJoint,
-            AdaptationSpec::Scalar => Adaptation::Scalar,
-        },
-        beta_placement: match p.beta_placement {
-            BetaPlacementSpec::OutsideIntegral => BetaPlacement::OutsideIntegral,
-            BetaPlacementSpec::InsideIntegral => BetaPlacement::InsideIntegral,
-        },
+        adaptation: p.adaptation,
+        beta_placement: p.beta_placement,
     }
 }
 

@@ -252,68 +252,18 @@ fn note(reason: Option<&str>) -> String {
 
 /// `", did you mean `x`?"`, or the list of valid choices.
 fn hint(suggestion: Option<&str>, expected: &[String]) -> String {
-    if let Some(s) = suggestion {
-        return format!(", did you mean `{s}`?");
-    }
-    if expected.is_empty() {
-        return String::new();
-    }
-    let mut out = String::from(" (expected one of: ");
-    for (i, e) in expected.iter().enumerate() {
-        if i > 0 {
-            out.push_str(", ");
+    crate::text::did_you_mean(suggestion, || {
+        if expected.is_empty() {
+            return String::new();
         }
-        let _ = write!(out, "`{e}`");
-    }
-    out.push(')');
-    out
-}
-
-/// The optimal-string-alignment edit distance (Levenshtein plus adjacent transpositions).
-pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    let width = b.len() + 1;
-    let mut d = vec![0usize; (a.len() + 1) * width];
-    for (i, cell) in d.iter_mut().step_by(width).enumerate() {
-        *cell = i;
-    }
-    for (j, cell) in d.iter_mut().take(width).enumerate() {
-        *cell = j;
-    }
-    for i in 1..=a.len() {
-        for j in 1..=b.len() {
-            let cost = usize::from(a[i - 1] != b[j - 1]);
-            let mut best = (d[(i - 1) * width + j] + 1)
-                .min(d[i * width + j - 1] + 1)
-                .min(d[(i - 1) * width + j - 1] + cost);
-            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
-                best = best.min(d[(i - 2) * width + j - 2] + 1);
+        let mut out = String::from(" (expected one of: ");
+        for (i, e) in expected.iter().enumerate() {
+            if i > 0 {
+                out.push_str(", ");
             }
-            d[i * width + j] = best;
+            let _ = write!(out, "`{e}`");
         }
-    }
-    d[a.len() * width + b.len()]
+        out.push(')');
+        out
+    })
 }
-
-/// The candidate nearest to `word`, if it is close enough to be a plausible typo: at most one
-/// edit per three characters (at least one edit), or equal ignoring case.
-pub(crate) fn suggest<'a>(
-    word: &str,
-    candidates: impl IntoIterator<Item = &'a str>,
-) -> Option<String> {
-    let lower = word.to_lowercase().replace('-', "_");
-    let mut best: Option<(usize, &str)> = None;
-    for c in candidates {
-        let d = edit_distance(&lower, &c.to_lowercase().replace('-', "_"));
-        if best.is_none_or(|(bd, _)| d < bd) {
-            best = Some((d, c));
-        }
-    }
-    let (d, c) = best?;
-    let limit = (word.chars().count().max(c.chars().count()) / 3).max(1);
-    (d <= limit).then(|| c.to_owned())
-}
-
-#[cfg(test)]
-mod tests;

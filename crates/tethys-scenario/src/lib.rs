@@ -124,8 +124,10 @@ mod path;
 mod raw;
 mod run;
 mod schema;
+pub mod text;
 
 pub use error::ScenarioError;
+pub use path::{KeyPath, Segment};
 
 /// The longest scenario text the parser reads, bytes (1 MiB; the example scenarios are under
 /// 10 KiB, the template with every key commented about 12 KiB).
@@ -136,9 +138,9 @@ pub use run::{
     run_controller, run_controller_n, run_controller_with,
 };
 pub use schema::{
-    AdaptationSpec, BetaPlacementSpec, CnftAstaSpec, ControlLaw, ControllerKind, ControllerSpec,
-    ExponentSpec, HostdoSpec, InitialSpec, JointValues, LimitsSpec, LinearSurfaceSpec, MAX_JOINTS,
-    MetricsSpec, NftsmSurfaceSpec, NoisySensorSpec, NominalSpec, NsmSurfaceSpec, ObserverOutput,
-    ObserverSpec, PlantModel, PlantSpec, ReachingSpec, Scenario, SensorSpec, Signal, SineTermSpec,
-    SurfaceSpec, TimingSpec, TorqueLimitSpec, UrdfSpec,
+    CnftAstaSpec, ControlLaw, ControllerKind, ControllerSpec, ExponentSpec, HostdoSpec,
+    InitialSpec, JointValues, LimitsSpec, LinearSurfaceSpec, MAX_JOINTS, MetricsSpec,
+    NftsmSurfaceSpec, NoisySensorSpec, NominalSpec, NsmSurfaceSpec, ObserverSpec, PlantModel,
+    PlantSpec, ReachingSpec, Scenario, SensorSpec, Signal, SineTermSpec, SurfaceSpec, TimingSpec,
+    TorqueLimitSpec, UrdfSpec,
 };

@@ -2,10 +2,11 @@
 //! value tree and reading it back, so that an overridden scenario passes exactly the same
 //! validation as a file.
 
-use crate::error::{ScenarioError, suggest};
+use crate::error::ScenarioError;
 use crate::path::{KeyPath, Segment};
 use crate::raw::{ALTERNATIVES, RawScenario};
 use crate::schema::Scenario;
+use crate::text::suggest;
 use toml::Value;
 
 /// Largest integer that an `f64` holds exactly.
@@ -166,8 +167,13 @@ fn is_numbers(v: &Value) -> bool {
 
 /// `"; did you mean `x`?"` among the keys of `t`, or nothing.
 fn hint_among(t: &toml::Table, key: &str) -> String {
-    suggest(key, t.keys().map(String::as_str))
-        .map_or_else(String::new, |s| format!("; did you mean `{s}`?"))
+    then_did_you_mean(suggest(key, t.keys().map(String::as_str)))
+}
+
+/// `"; did you mean `x`?"` for a suggestion `x`, or nothing (an override's message goes on
+/// after a `;`, where [`did_you_mean`](crate::text::did_you_mean) ends a sentence).
+fn then_did_you_mean(suggestion: Option<&str>) -> String {
+    suggestion.map_or_else(String::new, |s| format!("; did you mean `{s}`?"))
 }
 
 /// Sets the number at `path` (a per-joint number written once becomes `joints` copies first).
@@ -277,13 +283,12 @@ fn relate(e: ScenarioError, path: &str, key_path: &KeyPath) -> ScenarioError {
         } => {
             // A key of another kind, found with its full path.
             let leaf = error_path.rsplit('.').next().unwrap_or_default().to_owned();
-            let mut message = format!("`{leaf}` is not a key here: {reason}");
-            if let Some(s) = suggestion {
-                message.push_str(&format!("; did you mean `{s}`?"));
-            }
             ScenarioError::UnknownPath {
                 path: path.to_owned(),
-                message,
+                message: format!(
+                    "`{leaf}` is not a key here: {reason}{}",
+                    then_did_you_mean(suggestion.as_deref())
+                ),
             }
         }
         ScenarioError::UnknownKey {
@@ -298,23 +303,16 @@ fn relate(e: ScenarioError, path: &str, key_path: &KeyPath) -> ScenarioError {
                 .iter()
                 .position(|s| *s == Segment::Key(key.clone()))
                 .unwrap_or(key_path.0.len().saturating_sub(1));
-            let parent = KeyPath(key_path.0[..at].to_vec()).render();
-            let mut message = if parent.is_empty() {
-                format!("`{key}` is not a top-level key")
-            } else {
-                format!("`{key}` is not a key of `{parent}`")
+            let parent = KeyPath(key_path.0[..at].to_vec());
+            let message = match parent.render().as_str() {
+                "" => format!("`{key}` is not a top-level key"),
+                p => format!("`{key}` is not a key of `{p}`"),
             };
-            if let Some(s) = suggest(&key, expected.iter().map(String::as_str)) {
-                let full = if parent.is_empty() {
-                    s
-                } else {
-                    format!("{parent}.{s}")
-                };
-                message.push_str(&format!("; did you mean `{full}`?"));
-            }
+            let suggestion =
+                suggest(&key, expected.iter().map(String::as_str)).map(|s| parent.key(s).render());
             ScenarioError::UnknownPath {
                 path: path.to_owned(),
-                message,
+                message: format!("{message}{}", then_did_you_mean(suggestion.as_deref())),
             }
         }
         ScenarioError::WrongType {

@@ -1,10 +1,11 @@
 //! Reading and writing scenario files: TOML text → [`Scenario`] with errors that carry the key
 //! path and the line and column, and [`Scenario`] → TOML text.
 
-use crate::error::{ScenarioError, suggest};
+use crate::error::ScenarioError;
 use crate::path::{KeyPath, Segment};
 use crate::raw::RawScenario;
 use crate::schema::Scenario;
+use crate::text::{line_and_column, suggest};
 use core::ops::Range;
 use std::path::Path;
 use toml::de::{DeTable, DeValue};
@@ -49,7 +50,7 @@ impl Scenario {
                     let at_key = matches!(err, ScenarioError::UnknownKey { .. });
                     locate(tree.get_ref(), &p, at_key)
                 })
-                .map(|span| line_col(text, span.start));
+                .map(|span| line_and_column(text, span.start));
             err.with_position(pos)
         };
         let raw: RawScenario =
@@ -149,7 +150,7 @@ impl<'de> serde::Deserialize<'de> for Scenario {
 
 /// A TOML syntax error with its position.
 fn syntax_error(text: &str, e: &toml::de::Error) -> ScenarioError {
-    let (line, column) = e.span().map_or((1, 1), |s| line_col(text, s.start));
+    let (line, column) = e.span().map_or((1, 1), |s| line_and_column(text, s.start));
     let mut message = first_line(e.message());
     // The parser does not name a duplicate key; its span starts at the key.
     if message == "duplicate key"
@@ -183,7 +184,7 @@ fn serde_error(text: &str, tree: &DeTable<'_>, e: &toml::de::Error) -> ScenarioE
     let path = span
         .as_ref()
         .map_or_else(KeyPath::root, |s| path_at(tree, s.start));
-    let pos = span.map(|s| line_col(text, s.start));
+    let pos = span.map(|s| line_and_column(text, s.start));
     classify(path, e.message(), pos)
 }
 
@@ -197,7 +198,7 @@ fn classify(path: KeyPath, message: &str, pos: Option<(u32, u32)>) -> ScenarioEr
         let parent = parent_of(&path, &key);
         let expected = quoted_after_expected(rest);
         let suggestion =
-            suggest(&key, expected.iter().map(String::as_str)).map(|s| parent.key(&s).render());
+            suggest(&key, expected.iter().map(String::as_str)).map(|s| parent.key(s).render());
         return ScenarioError::UnknownKey {
             path: parent.key(&key).render(),
             reason: None,
@@ -210,7 +211,7 @@ fn classify(path: KeyPath, message: &str, pos: Option<(u32, u32)>) -> ScenarioEr
     if let Some(rest) = message.strip_prefix("unknown variant ") {
         let value = first_quoted(rest).unwrap_or_default();
         let expected = quoted_after_expected(rest);
-        let suggestion = suggest(&value, expected.iter().map(String::as_str));
+        let suggestion = suggest(&value, expected.iter().map(String::as_str)).map(str::to_owned);
         return ScenarioError::UnknownValue {
             path: path.render(),
             value,
@@ -278,17 +279,6 @@ fn quoted_after_expected(s: &str) -> Vec<String> {
         .step_by(2)
         .map(str::to_owned)
         .collect()
-}
-
-/// 1-based line and column (in characters) of byte `offset`.
-pub(crate) fn line_col(text: &str, offset: usize) -> (u32, u32) {
-    let offset = offset.min(text.len());
-    let before = text.get(..offset).unwrap_or(text);
-    let line = before.matches('\n').count() + 1;
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    let column = before.get(line_start..).unwrap_or_default().chars().count() + 1;
-    let clamp = |n: usize| u32::try_from(n).unwrap_or(u32::MAX);
-    (clamp(line), clamp(column))
 }
 
 fn contains(span: &Range<usize>, offset: usize) -> bool {

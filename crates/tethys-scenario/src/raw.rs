@@ -7,25 +7,24 @@
 //! checked against the keys of the kind given. This keeps serde's own error positions exact (no
 //! buffering of internally tagged enums) and lets us say "`k1` is not a parameter of `smc`".
 
-use crate::error::{ScenarioError, suggest};
+use crate::error::ScenarioError;
 use crate::path::KeyPath;
 use crate::schema::MAX_JOINTS;
 use crate::schema::{
-    AdaptationSpec, BetaPlacementSpec, CnftAstaSpec, ControlLaw, ControllerKind, ControllerSpec,
-    ExponentSpec, HostdoSpec, InitialSpec, JointValues, LimitsSpec, LinearSurfaceSpec, MetricsSpec,
-    NftsmSurfaceSpec, NoisySensorSpec, NominalSpec, NsmSurfaceSpec, ObserverOutput, ObserverSpec,
-    PlantModel, PlantSpec, ReachingSpec, Scenario, SensorSpec, Signal, SineTermSpec, SurfaceSpec,
-    TimingSpec, TorqueLimitSpec, UrdfSpec,
+    CnftAstaSpec, ControlLaw, ControllerKind, ControllerSpec, ExponentSpec, HostdoSpec,
+    InitialSpec, JointValues, LimitsSpec, LinearSurfaceSpec, MetricsSpec, NftsmSurfaceSpec,
+    NoisySensorSpec, NominalSpec, NsmSurfaceSpec, ObserverSpec, PlantModel, PlantSpec,
+    ReachingSpec, Scenario, SensorSpec, Signal, SineTermSpec, SurfaceSpec, TimingSpec,
+    TorqueLimitSpec, UrdfSpec,
 };
+use crate::text::suggest;
 use serde::de::{self, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use tethys_plant::urdf::LinkHydroSpec;
 
-/// The default number of RK4 substeps per sample period (h = Ts/10, NOTES 20).
-pub(crate) const DEFAULT_SUBSTEPS: u32 = 10;
-/// The default number of sines in band-limited noise.
+/// The default number of sines in band-limited noise (the simulator has no default of its own).
 pub(crate) const DEFAULT_NOISE_COMPONENTS: usize = 64;
 /// Relative tolerance for "Ts is a multiple of h".
 const MULTIPLE_TOLERANCE: f64 = 1e-9;
@@ -209,7 +208,7 @@ pub(crate) struct RawObserver {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) zeta4: Option<JointValues>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) output: Option<ObserverOutput>,
+    pub(crate) output: Option<tethys_observers::DisturbanceOutput>,
 }
 
 /// `kind` of `[observer]`.
@@ -483,8 +482,8 @@ impl RawPlant {
                         root_link: self.root_link,
                         tip_link,
                         locked_joints: self.locked_joints.unwrap_or_default(),
-                        gravity: self.gravity.unwrap_or(UrdfSpec::DEFAULT_GRAVITY),
-                        current: self.current.unwrap_or([0.0; 3]),
+                        gravity: self.gravity.unwrap_or_else(UrdfSpec::default_gravity),
+                        current: self.current.unwrap_or_else(UrdfSpec::default_current),
                         hydro: self.hydro.unwrap_or_default(),
                         hydro_file: self.hydro_file,
                         friction: self.friction.unwrap_or(false),
@@ -600,9 +599,9 @@ pub(crate) struct RawController {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) beta0: Option<JointValues>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) adaptation: Option<AdaptationSpec>,
+    pub(crate) adaptation: Option<tethys_controllers::Adaptation>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) beta_placement: Option<BetaPlacementSpec>,
+    pub(crate) beta_placement: Option<tethys_controllers::BetaPlacement>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) surface: Option<RawSurface>,
 }
@@ -674,7 +673,7 @@ fn check_kind_keys(
         reason: Some(reason),
         line: None,
         column: None,
-        suggestion: suggest(key, allowed.iter().copied()).map(|s| path.key(&s).render()),
+        suggestion: suggest(key, allowed.iter().copied()).map(|s| path.key(s).render()),
         expected: Vec::new(),
     })
 }
@@ -1078,12 +1077,14 @@ impl RawTiming {
                         path.key("substeps").render(),
                         format!(
                             "got {n}; at most {MAX_SUBSTEPS} RK4 steps per sample period (the \
-                             default, 10, is NOTES 20's h = Ts/10)"
+                             default, {}, is NOTES 20's h = Ts/{})",
+                            TimingSpec::DEFAULT_SUBSTEPS,
+                            TimingSpec::DEFAULT_SUBSTEPS
                         ),
                     ));
                 }
             },
-            (None, None) => DEFAULT_SUBSTEPS,
+            (None, None) => TimingSpec::DEFAULT_SUBSTEPS,
             (None, Some(h)) => substeps_from_h(ts, h, &path.key("h"))?,
         };
         Ok(TimingSpec {
@@ -1105,7 +1106,7 @@ fn substeps_from_h(ts: f64, h: f64, path: &KeyPath) -> Result<u32, ScenarioError
     }
     if !(ts.is_finite() && ts > 0.0) {
         // Reported against `ts` by validation.
-        return Ok(DEFAULT_SUBSTEPS);
+        return Ok(TimingSpec::DEFAULT_SUBSTEPS);
     }
     let ratio = ts / h;
     let n = ratio.round();
@@ -1276,7 +1277,9 @@ impl RawController {
         };
         Ok(ControllerSpec {
             name: self.name.unwrap_or_else(|| kind.as_str().to_owned()),
-            compensate: self.compensate.unwrap_or(kind == ControllerKind::CnftAsta),
+            compensate: self
+                .compensate
+                .unwrap_or_else(|| kind.compensates_by_default()),
             torque_limit: self.torque_limit.map(|t| t.0),
             law,
         })

@@ -5,8 +5,19 @@
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
+use tethys_controllers::{
+    Adaptation, AdaptiveSuperTwisting, BetaPlacement, CnftAstaParams, ExponentialReaching,
+    ReachingLaw, ReachingParams,
+};
+use tethys_observers::{DisturbanceOutput, HostdoGains};
 use tethys_plant::TwoLinkParams;
+use tethys_plant::chain::Environment;
 use tethys_plant::urdf::LinkHydroSpec;
+use tethys_surfaces::{Exponent, Linear, Nftsm, Nsm};
+
+// Every default below that a component also has is read from the component (`paper()`,
+// `Default`), so that each value is written once; `tests/it/defaults.rs` checks that a minimal
+// scenario builds exactly the components' defaults.
 
 /// A full experiment on the 2-DOF underwater arm: the true plant, the nominal model the
 /// controllers and the observer believe in, the observer, the controllers to compare, the
@@ -71,7 +82,7 @@ impl Scenario {
             timing: TimingSpec {
                 t_end: 20.0,
                 ts: 0.01,
-                substeps: 10,
+                substeps: TimingSpec::DEFAULT_SUBSTEPS,
             },
             initial: InitialSpec {
                 q0: JointValues::pair(0.15, 0.15),
@@ -131,7 +142,9 @@ pub struct PlantSpec {
     pub d1: f64,
     /// Diameter of link 2 (drag), m.
     pub d2: f64,
-    /// Fluid density ρ_f, kg/m³ (for every model; 0 means in air for a URDF chain).
+    /// Fluid density ρ_f, kg/m³ (for every model; 0 means in air for a URDF chain). Its default
+    /// is Table 1's for every model, so a URDF arm is in fresh water unless the file says otherwise
+    /// (the chain's own [`Environment::air`] has 0).
     pub rho_fluid: f64,
     /// Arm density ρ_m, kg/m³.
     pub rho_arm: f64,
@@ -169,8 +182,19 @@ pub struct UrdfSpec {
 }
 
 impl UrdfSpec {
-    /// The default gravity, `(0, 0, −9.81)` m/s².
-    pub const DEFAULT_GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
+    /// The default gravity, `(0, 0, −9.81)` m/s²: that of [`Environment::air`].
+    #[must_use]
+    pub fn default_gravity() -> [f64; 3] {
+        let g = Environment::air().gravity;
+        [g.x, g.y, g.z]
+    }
+
+    /// The default current, none: that of [`Environment::air`].
+    #[must_use]
+    pub fn default_current() -> [f64; 3] {
+        let c = Environment::air().current;
+        [c.x, c.y, c.z]
+    }
 }
 
 impl Default for PlantSpec {
@@ -327,32 +351,22 @@ pub struct HostdoSpec {
     /// ζ4, on sgn(ε1).
     pub zeta4: JointValues,
     /// Which quantity is reported as `Δ̂` (NOTES 14).
-    pub output: ObserverOutput,
+    pub output: DisturbanceOutput,
 }
 
 impl Default for HostdoSpec {
-    /// Table 1: ζ = (8, 22, 8, 2), `Δ̂ = x̂3`.
+    /// Table 1: [`HostdoGains::paper`], ζ = (8, 22, 8, 2), on every joint, and the observer's
+    /// default output `Δ̂ = x̂3`.
     fn default() -> Self {
+        let g = HostdoGains::paper();
         Self {
-            zeta1: JointValues::all(8.0),
-            zeta2: JointValues::all(22.0),
-            zeta3: JointValues::all(8.0),
-            zeta4: JointValues::all(2.0),
-            output: ObserverOutput::ThirdState,
+            zeta1: JointValues::all(g.zeta1()),
+            zeta2: JointValues::all(g.zeta2()),
+            zeta3: JointValues::all(g.zeta3()),
+            zeta4: JointValues::all(g.zeta4()),
+            output: DisturbanceOutput::default(),
         }
     }
-}
-
-/// The HOSTDO's disturbance estimate (NOTES 14).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum ObserverOutput {
-    /// `Δ̂ = x̂3`, the observer's third state (default).
-    #[default]
-    #[serde(rename = "x3")]
-    ThirdState,
-    /// `Δ̂ = x̂3 + z2`, the printed formula's magnitude.
-    #[serde(rename = "x3+z2")]
-    ThirdStatePlusCorrection,
 }
 
 /// The largest number of joints a scenario supports (the dispatch over `N` covers 1 ..= 7).
@@ -550,6 +564,11 @@ pub struct TimingSpec {
 }
 
 impl TimingSpec {
+    /// The default number of RK4 steps per sample period, h = Ts/10 (NOTES 20). The simulator
+    /// has no default of its own ([`SimConfig::new`](tethys_sim::SimConfig::new) takes the
+    /// count), so this is the one place it is written.
+    pub const DEFAULT_SUBSTEPS: u32 = 10;
+
     /// The RK4 step h = Ts / substeps, s.
     #[must_use]
     pub fn h(&self) -> f64 {
@@ -644,6 +663,21 @@ impl ControllerKind {
     /// All kinds, in the paper's order.
     pub const ALL: [Self; 4] = [Self::Smc, Self::Nsm, Self::Nftsm, Self::CnftAsta];
 
+    /// Whether a controller of this kind subtracts the observer's `Δ̂` unless the file says
+    /// otherwise: the reaching law's own default
+    /// ([`ReachingLaw::compensates_disturbance_by_default`]), true for CNFT-ASTA only.
+    #[must_use]
+    pub fn compensates_by_default(self) -> bool {
+        match self {
+            Self::CnftAsta => ReachingLaw::<1>::compensates_disturbance_by_default(
+                &AdaptiveSuperTwisting::<1>::paper(),
+            ),
+            Self::Smc | Self::Nsm | Self::Nftsm => {
+                ReachingLaw::<1>::compensates_disturbance_by_default(&ExponentialReaching::paper())
+            }
+        }
+    }
+
     /// The name used in scenario files: `smc`, `nsm`, `nftsm` or `cnft-asta`.
     #[must_use]
     pub const fn as_str(self) -> &'static str {
@@ -702,7 +736,7 @@ impl ControllerSpec {
         };
         Self {
             name: kind.as_str().to_owned(),
-            compensate: kind == ControllerKind::CnftAsta,
+            compensate: kind.compensates_by_default(),
             torque_limit: None,
             law,
         }
@@ -792,12 +826,13 @@ pub struct ReachingSpec {
 }
 
 impl Default for ReachingSpec {
-    /// Table 1: k = 20, γ = 2, η = 0.1.
+    /// Table 1: [`ReachingParams::paper`], k = 20, γ = 2, η = 0.1, on every joint.
     fn default() -> Self {
+        let p = ReachingParams::paper();
         Self {
-            k: JointValues::all(20.0),
-            gamma: JointValues::all(2.0),
-            eta: JointValues::all(0.1),
+            k: JointValues::all(p.k),
+            gamma: JointValues::all(p.gamma),
+            eta: JointValues::all(p.eta),
         }
     }
 }
@@ -810,9 +845,10 @@ pub struct LinearSurfaceSpec {
 }
 
 impl Default for LinearSurfaceSpec {
+    /// [`Linear::paper`].
     fn default() -> Self {
         Self {
-            sigma0: JointValues::all(1.0),
+            sigma0: JointValues::all(Linear::paper().sigma0()),
         }
     }
 }
@@ -832,9 +868,19 @@ pub enum ExponentSpec {
 }
 
 impl Default for ExponentSpec {
-    /// l/p = 9/7 (NOTES 8: Table 1's 7/9 read the only way the text allows).
+    /// [`Exponent::paper`], l/p = 9/7 (NOTES 8: Table 1's 7/9 read the only way the text allows).
     fn default() -> Self {
-        Self::Odd { l: 9, p: 7 }
+        Exponent::paper().into()
+    }
+}
+
+impl From<Exponent> for ExponentSpec {
+    /// The exponent as it was given: odd integers, or the ratio.
+    fn from(e: Exponent) -> Self {
+        match e.odd_pair() {
+            Some((l, p)) => Self::Odd { l, p },
+            None => Self::Ratio(e.ratio()),
+        }
     }
 }
 
@@ -848,10 +894,12 @@ pub struct NsmSurfaceSpec {
 }
 
 impl Default for NsmSurfaceSpec {
+    /// [`Nsm::paper`].
     fn default() -> Self {
+        let n = Nsm::paper();
         Self {
-            sigma: JointValues::all(1.0),
-            exponent: ExponentSpec::default(),
+            sigma: JointValues::all(n.sigma()),
+            exponent: n.exponent().into(),
         }
     }
 }
@@ -870,36 +918,16 @@ pub struct NftsmSurfaceSpec {
 }
 
 impl Default for NftsmSurfaceSpec {
+    /// [`Nftsm::paper`].
     fn default() -> Self {
+        let n = Nftsm::paper();
         Self {
-            sigma1: JointValues::all(1.0),
-            sigma2: JointValues::all(1.0),
-            phi: JointValues::all(1.3),
-            exponent: ExponentSpec::default(),
+            sigma1: JointValues::all(n.sigma1()),
+            sigma2: JointValues::all(n.sigma2()),
+            phi: JointValues::all(n.phi()),
+            exponent: n.exponent().into(),
         }
     }
-}
-
-/// How the adaptive gains of (9) are indexed (NOTES 11).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum AdaptationSpec {
-    /// One pair (α_i, β_i) per joint, driven by |s_i| (default).
-    #[default]
-    PerJoint,
-    /// One scalar pair, driven by ‖s‖.
-    Scalar,
-}
-
-/// Where β sits in the integral term of (8) (NOTES 12).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum BetaPlacementSpec {
-    /// `β(t) ∫ s/‖s‖ dt`, as printed (default).
-    #[default]
-    OutsideIntegral,
-    /// `∫ β s/‖s‖ dt`, as in the proof.
-    InsideIntegral,
 }
 
 /// Parameters of the CNFT-ASTA law (8) and the adaptive law (9); Table 1 by default.
@@ -926,26 +954,28 @@ pub struct CnftAstaSpec {
     /// β(0) (0).
     pub beta0: JointValues,
     /// Per-joint or scalar adaptation.
-    pub adaptation: AdaptationSpec,
+    pub adaptation: Adaptation,
     /// Where β multiplies the integral.
-    pub beta_placement: BetaPlacementSpec,
+    pub beta_placement: BetaPlacement,
 }
 
 impl Default for CnftAstaSpec {
+    /// Table 1: [`CnftAstaParams::paper`], its per-joint gains on every joint.
     fn default() -> Self {
+        let p = CnftAstaParams::paper();
         Self {
-            k1: JointValues::all(15.0),
-            k2: JointValues::all(0.1),
-            omega1: 5.0,
-            phi1: 2.0,
-            alpha_m: 0.5,
-            r0: 0.5,
-            rho0: 0.05,
-            kappa: 0.5,
-            alpha0: JointValues::all(0.0),
-            beta0: JointValues::all(0.0),
-            adaptation: AdaptationSpec::PerJoint,
-            beta_placement: BetaPlacementSpec::OutsideIntegral,
+            k1: JointValues::all(p.k1),
+            k2: JointValues::all(p.k2),
+            omega1: p.omega1,
+            phi1: p.phi1,
+            alpha_m: p.alpha_m,
+            r0: p.r0,
+            rho0: p.rho0,
+            kappa: p.kappa,
+            alpha0: JointValues::all(p.alpha0),
+            beta0: JointValues::all(p.beta0),
+            adaptation: p.adaptation,
+            beta_placement: p.beta_placement,
         }
     }
 }

@@ -110,8 +110,10 @@ impl<const N: usize> Outcome<N> {
 /// - `D`, the external disturbance `τ_edis` ([`Disturbance`], default [`NoDisturbance`]);
 /// - `S`, the sensor ([`Sensor`], default [`PerfectSensor`]).
 ///
-/// The loop is generic (no `dyn` in the hot path). All parts are also usable by reference
-/// (`&P`, `&mut C`, … implement the traits).
+/// The loop is generic (no `dyn` in the hot path). All parts are also usable by reference or
+/// boxed (`&P`, `&mut C`, `Box<dyn Controller<N>>`, … implement the traits). The controller's
+/// feedback is the measured state `y_k`; of the observer the loop reads only `Δ̂`
+/// ([`Observer::disturbance`]).
 #[derive(Clone, Debug)]
 pub struct ClosedLoop<P, M, O, C, D = NoDisturbance, S = PerfectSensor> {
     plant: P,

@@ -53,20 +53,27 @@ pub trait Disturbance<const N: usize> {
     }
 }
 
-impl<const N: usize, T: Disturbance<N> + ?Sized> Disturbance<N> for &T {
-    fn torque(&self, t: f64, x: &JointState<N>) -> Vector<N> {
-        (**self).torque(t, x)
-    }
-    fn is_state_independent(&self) -> bool {
-        (**self).is_state_independent()
-    }
-    fn uses_time_anchor(&self) -> bool {
-        (**self).uses_time_anchor()
-    }
-    fn torque_near(&self, anchor: &TrigAnchor<1>, t: f64, x: &JointState<N>) -> Vector<N> {
-        (**self).torque_near(anchor, t, x)
-    }
+/// Implements [`Disturbance`] for pointer types by forwarding every method to the pointee.
+macro_rules! forward_disturbance {
+    ($($pointer:ty),+) => {$(
+        impl<const N: usize, T: Disturbance<N> + ?Sized> Disturbance<N> for $pointer {
+            fn torque(&self, t: f64, x: &JointState<N>) -> Vector<N> {
+                (**self).torque(t, x)
+            }
+            fn is_state_independent(&self) -> bool {
+                (**self).is_state_independent()
+            }
+            fn uses_time_anchor(&self) -> bool {
+                (**self).uses_time_anchor()
+            }
+            fn torque_near(&self, anchor: &TrigAnchor<1>, t: f64, x: &JointState<N>) -> Vector<N> {
+                (**self).torque_near(anchor, t, x)
+            }
+        }
+    )+};
 }
+
+forward_disturbance!(&T, Box<T>);
 
 /// No external torque.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -102,7 +102,9 @@ pub use disturbance::{
 };
 pub use error::SimError;
 pub use integrate::{integrate_period, rk4_step};
-pub use metrics::{MetricRow, Metrics, MetricsAccumulator};
+pub use metrics::{
+    METRIC_NAMES, MetricRow, Metrics, MetricsAccumulator, REACHING_FRACTION, SMOOTHING_WINDOW,
+};
 pub use recorder::{Discard, EveryKth, Recorder};
 pub use rng::SplitMix64;
 pub use sample::Sample;

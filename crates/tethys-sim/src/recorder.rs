@@ -37,11 +37,18 @@ impl<const N: usize> Recorder<N> for Vec<Sample<N>> {
     }
 }
 
-impl<const N: usize, R: Recorder<N> + ?Sized> Recorder<N> for &mut R {
-    fn record(&mut self, sample: &Sample<N>) {
-        (**self).record(sample);
-    }
+/// Implements [`Recorder`] for pointer types by forwarding every method to the pointee.
+macro_rules! forward_recorder {
+    ($($pointer:ty),+) => {$(
+        impl<const N: usize, R: Recorder<N> + ?Sized> Recorder<N> for $pointer {
+            fn record(&mut self, sample: &Sample<N>) {
+                (**self).record(sample);
+            }
+        }
+    )+};
 }
+
+forward_recorder!(&mut R, Box<R>);
 
 impl<const N: usize, A: Recorder<N>, B: Recorder<N>> Recorder<N> for (A, B) {
     fn record(&mut self, sample: &Sample<N>) {

@@ -18,8 +18,8 @@ pub struct Sample<const N: usize> {
     pub reference: Reference<N>,
     /// The torque `τ_k`, N·m, held on `[t_k, t_{k+1})`.
     pub tau: Vector<N>,
-    /// The controller's telemetry right after computing `τ_k` (`s_k`, `τ_eq`, `τ_re`, and the
-    /// `α`, `β` used at `t_k`).
+    /// The controller's telemetry right after computing `τ_k` (`s_k`, `τ_eq`, `τ_re`, and its
+    /// named states used at `t_k`, such as CNFT-ASTA's `α` and `β`).
     pub telemetry: Telemetry<N>,
     /// The disturbance estimate `Δ̂` the controller used at `t_k` (read before the observer's
     /// update at `k`), rad/s²; `None` without an estimating observer.

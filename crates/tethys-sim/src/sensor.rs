@@ -18,14 +18,21 @@ pub trait Sensor<const N: usize> {
     fn reset(&mut self) {}
 }
 
-impl<const N: usize, T: Sensor<N> + ?Sized> Sensor<N> for &mut T {
-    fn measure(&mut self, k: u64, x: &JointState<N>) -> JointState<N> {
-        (**self).measure(k, x)
-    }
-    fn reset(&mut self) {
-        (**self).reset();
-    }
+/// Implements [`Sensor`] for pointer types by forwarding every method to the pointee.
+macro_rules! forward_sensor {
+    ($($pointer:ty),+) => {$(
+        impl<const N: usize, T: Sensor<N> + ?Sized> Sensor<N> for $pointer {
+            fn measure(&mut self, k: u64, x: &JointState<N>) -> JointState<N> {
+                (**self).measure(k, x)
+            }
+            fn reset(&mut self) {
+                (**self).reset();
+            }
+        }
+    )+};
 }
+
+forward_sensor!(&mut T, Box<T>);
 
 /// A perfect sensor: `y_k = x_k`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -19,18 +19,35 @@ pub fn has_shared_reference<const N: usize>(samples: &[Sample<N>]) -> bool {
     })
 }
 
+/// The names of the controller states that NOTES 24 gives columns of their own, `al` and `be`:
+/// CNFT-ASTA's adaptive gains `α` and `β`.
+const NOTES_24_STATES: [&str; 2] = ["alpha", "beta"];
+
+/// The controller's named states other than `alpha` and `beta`, which a trace writes after the
+/// columns of NOTES 24 (none for the paper's controllers), as named in the first sample.
+fn extra_states<const N: usize>(samples: &[Sample<N>]) -> impl Iterator<Item = &'static str> {
+    samples
+        .first()
+        .map_or(&[][..], |s| s.telemetry.states.names())
+        .iter()
+        .copied()
+        .filter(|name| !NOTES_24_STATES.contains(name))
+}
+
 /// The CSV header of a trace (NOTES 24), without the line end:
 /// `t,q1..qN,dq1..dqN,<qd>,e1..eN,u1..uN,s1..sN,dhat1..dhatN,dtrue1..dtrueN,al1..alN,be1..beN`,
-/// where `<qd>` is the single column `qd` if `shared_reference`, and `qd1..qdN` otherwise.
+/// where `<qd>` is the single column `qd` if `shared_reference`, and `qd1..qdN` otherwise; then
+/// `<name>1..<name>N` for each of `extra_states`, the controller's other named states.
 ///
 /// ```
 /// assert_eq!(
-///     tethys_sim::trace_header::<2>(true),
+///     tethys_sim::trace_header::<2>(true, &[]),
 ///     "t,q1,q2,dq1,dq2,qd,e1,e2,u1,u2,s1,s2,dhat1,dhat2,dtrue1,dtrue2,al1,al2,be1,be2"
 /// );
+/// assert!(tethys_sim::trace_header::<1>(false, &["integral"]).ends_with(",al1,be1,integral1"));
 /// ```
 #[must_use]
-pub fn trace_header<const N: usize>(shared_reference: bool) -> String {
+pub fn trace_header<const N: usize>(shared_reference: bool, extra_states: &[&str]) -> String {
     let mut header = String::from("t");
     let group = |header: &mut String, name: &str| {
         for i in 1..=N {
@@ -44,7 +61,10 @@ pub fn trace_header<const N: usize>(shared_reference: bool) -> String {
     } else {
         group(&mut header, "qd");
     }
-    for name in ["e", "u", "s", "dhat", "dtrue", "al", "be"] {
+    for name in ["e", "u", "s", "dhat", "dtrue", "al", "be"]
+        .iter()
+        .chain(extra_states)
+    {
         group(&mut header, name);
     }
     header
@@ -55,8 +75,11 @@ pub fn trace_header<const N: usize>(shared_reference: bool) -> String {
 ///
 /// Columns: `t` = `t_k`; `q`, `dq` = the true state; `qd` = the reference `q_d`; `e = q − q_d`;
 /// `u` = `τ_k`, held on `[t_k, t_{k+1})`; `s` = the controller's sliding variable; `dhat` = the
-/// `Δ̂` used at `t_k`; `dtrue` = the true lumped disturbance; `al`, `be` = the `α`, `β` used at
-/// `t_k`. A quantity that does not exist (no `Δ̂`, no `α` or `β`) is written as `0`. Numbers use
+/// `Δ̂` used at `t_k`; `dtrue` = the true lumped disturbance; `al`, `be` = the controller's named
+/// states `alpha` and `beta` (CNFT-ASTA's `α`, `β` used at `t_k`); then a group for each other
+/// named state of the controller ([`Telemetry::states`](tethys_controllers::Telemetry::states),
+/// the names of the first sample). A quantity that does not exist (no `Δ̂`, no `α` or `β`) is
+/// written as `0`. Numbers use
 /// the shortest round-trip form of [`tethys_core::Number`] (`0.15`, `1e300`, `2.5e-9`), so
 /// parsing a field gives back the same `f64`. An infinite value (on the sample at which a run
 /// diverges, say) is `inf` or `-inf`, and a NaN is an empty field: a trace never holds `NaN`
@@ -73,7 +96,8 @@ pub fn write_trace_csv<W: io::Write, const N: usize>(
     samples: &[Sample<N>],
 ) -> io::Result<()> {
     let shared = has_shared_reference(samples);
-    let mut line = trace_header::<N>(shared);
+    let extras: Vec<&str> = extra_states(samples).collect();
+    let mut line = trace_header::<N>(shared, &extras);
     line.push('\n');
     w.write_all(line.as_bytes())?;
     for s in samples {
@@ -94,8 +118,9 @@ pub fn write_trace_csv<W: io::Write, const N: usize>(
         push_all(&mut line, &s.telemetry.s);
         push_optional(&mut line, s.dhat.as_ref());
         push_all(&mut line, &s.dtrue);
-        push_optional(&mut line, s.telemetry.alpha.as_ref());
-        push_optional(&mut line, s.telemetry.beta.as_ref());
+        for name in NOTES_24_STATES.iter().chain(&extras) {
+            push_optional(&mut line, s.telemetry.states.get(name).as_ref());
+        }
         line.push('\n');
         w.write_all(line.as_bytes())?;
     }
@@ -132,9 +157,10 @@ fn push_optional<const N: usize>(line: &mut String, v: Option<&Vector<N>>) {
 /// Per sample, in this order, it hashes the little-endian bytes of: `k`; then the `to_bits` of
 /// `t`, `state.q`, `state.qd`, `measured.q`, `measured.qd`, `reference.q`, `reference.qd`,
 /// `reference.qdd`, `tau`, `telemetry.s`, `telemetry.tau_eq`, `telemetry.tau_re`; then for each
-/// of `telemetry.alpha`, `telemetry.beta`, `dhat` one byte (0 for `None`, 1 for `Some`) followed
-/// by the values if present; then `dtrue` and `tau_ext`. Any change of any recorded bit changes
-/// the hash (with overwhelming probability). Allocation-free.
+/// of the named states `alpha` and `beta` and of `dhat` one byte (0 if absent, 1 if present)
+/// followed by the values if present; then `dtrue` and `tau_ext`; then, for each other named
+/// state, its name's bytes, a 0 byte and its values (nothing for the paper's controllers). Any
+/// change of any recorded bit changes the hash (with overwhelming probability). Allocation-free.
 ///
 /// ```
 /// use tethys_sim::TraceHash;
@@ -221,11 +247,20 @@ impl<const N: usize> Recorder<N> for TraceHash {
         ] {
             self.vector(v);
         }
-        self.optional(s.telemetry.alpha.as_ref());
-        self.optional(s.telemetry.beta.as_ref());
+        let states = &s.telemetry.states;
+        for name in NOTES_24_STATES {
+            self.optional(states.get(name).as_ref());
+        }
         self.optional(s.dhat.as_ref());
         self.vector(&s.dtrue);
         self.vector(&s.tau_ext);
+        for (name, value) in states.iter() {
+            if !NOTES_24_STATES.contains(&name) {
+                self.bytes(name.as_bytes());
+                self.bytes(&[0]);
+                self.vector(&value);
+            }
+        }
     }
 }
 

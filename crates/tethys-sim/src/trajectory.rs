@@ -13,11 +13,18 @@ pub trait Trajectory<const N: usize> {
     fn sample(&self, t: f64) -> Reference<N>;
 }
 
-impl<const N: usize, T: Trajectory<N> + ?Sized> Trajectory<N> for &T {
-    fn sample(&self, t: f64) -> Reference<N> {
-        (**self).sample(t)
-    }
+/// Implements [`Trajectory`] for pointer types by forwarding every method to the pointee.
+macro_rules! forward_trajectory {
+    ($($pointer:ty),+) => {$(
+        impl<const N: usize, T: Trajectory<N> + ?Sized> Trajectory<N> for $pointer {
+            fn sample(&self, t: f64) -> Reference<N> {
+                (**self).sample(t)
+            }
+        }
+    )+};
 }
+
+forward_trajectory!(&T, Box<T>);
 
 /// The paper's reference (Section 4), the same on every joint:
 /// `q_d,i(t) = sin(0.5 t) + cos(0.15 t) − 1`, with analytic `q̇_d` and `q̈_d`.

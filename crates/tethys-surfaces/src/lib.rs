@@ -18,7 +18,7 @@
 //! Parameters are validated once, in the constructors: the exponent [`Exponent`] must satisfy
 //! `1 < l/p < 2`, and NFTSM needs `φ > l/p`. Table 1's literal `l = 7, p = 9` is rejected with a
 //! message that points to `9/7` (NOTES 8). The crate is `no_std` (disable the default `std`
-//! feature).
+//! feature); `alloc` (on with `std`) adds [`SlidingSurface`] for `Box<T>`.
 //!
 //! # Example
 //!
@@ -45,6 +45,9 @@
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
+
+#[cfg(feature = "alloc")]
+extern crate alloc;
 
 mod error;
 mod exponent;

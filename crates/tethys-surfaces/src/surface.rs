@@ -64,17 +64,26 @@ pub trait SlidingSurface<const N: usize> {
     }
 }
 
-impl<const N: usize, T: SlidingSurface<N> + ?Sized> SlidingSurface<N> for &T {
-    fn value(&self, err: &TrackingError<N>) -> Vector<N> {
-        (**self).value(err)
-    }
-    fn gain(&self, err: &TrackingError<N>) -> Vector<N> {
-        (**self).gain(err)
-    }
-    fn equivalent_acceleration(&self, err: &TrackingError<N>) -> Vector<N> {
-        (**self).equivalent_acceleration(err)
-    }
-    fn evaluate(&self, err: &TrackingError<N>) -> SurfaceValue<N> {
-        (**self).evaluate(err)
-    }
+/// Implements [`SlidingSurface`] for pointer types by forwarding every method to the pointee.
+macro_rules! forward_surface {
+    ($($pointer:ty),+) => {$(
+        impl<const N: usize, T: SlidingSurface<N> + ?Sized> SlidingSurface<N> for $pointer {
+            fn value(&self, err: &TrackingError<N>) -> Vector<N> {
+                (**self).value(err)
+            }
+            fn gain(&self, err: &TrackingError<N>) -> Vector<N> {
+                (**self).gain(err)
+            }
+            fn equivalent_acceleration(&self, err: &TrackingError<N>) -> Vector<N> {
+                (**self).equivalent_acceleration(err)
+            }
+            fn evaluate(&self, err: &TrackingError<N>) -> SurfaceValue<N> {
+                (**self).evaluate(err)
+            }
+        }
+    )+};
 }
+
+forward_surface!(&T);
+#[cfg(feature = "alloc")]
+forward_surface!(alloc::boxed::Box<T>);

@@ -8,14 +8,3 @@ fn messages_are_one_line() {
     assert_eq!(e.message, "first; second; third");
     assert_eq!(e.code, EXIT_INPUT);
 }
-
-#[test]
-fn suggestions_catch_typos_only() {
-    let names = ["smc", "nsm", "nftsm", "cnft-asta"];
-    assert_eq!(suggest("cnft-asat", names), Some("cnft-asta"));
-    assert_eq!(suggest("nftms", names), Some("nftsm"));
-    assert_eq!(suggest("pid", names), None);
-    assert_eq!(edit_distance("abc", "abc"), 0);
-    assert_eq!(edit_distance("ab", "ba"), 1);
-    assert_eq!(edit_distance("", "abc"), 3);
-}

@@ -3,6 +3,8 @@
 //! `line L, column C` and parameters keep the order in which the file lists them.
 
 use core::ops::Range;
+use tethys_scenario::text::line_and_column;
+use tethys_scenario::{KeyPath, Segment};
 use toml::de::{DeTable, DeValue};
 use toml::{Spanned, Value};
 
@@ -83,7 +85,7 @@ pub(crate) struct Document {
 /// Parses `text`; the error is `(line, column, message)`.
 pub(crate) fn parse(text: &str) -> Result<Document, (u32, u32, String)> {
     let syntax = |e: toml::de::Error| {
-        let (line, column) = e.span().map_or((1, 1), |s| line_col(text, s.start));
+        let (line, column) = e.span().map_or((1, 1), |s| line_and_column(text, s.start));
         let message = e
             .message()
             .lines()
@@ -161,56 +163,16 @@ fn plain(value: &Value, span: Range<usize>) -> Item {
     Item { node, span }
 }
 
-/// 1-based line and column (in characters) of byte `offset` of `text`.
-pub(crate) fn line_col(text: &str, offset: usize) -> (u32, u32) {
-    let offset = offset.min(text.len());
-    let before = text.get(..offset).unwrap_or(text);
-    let line = before.matches('\n').count() + 1;
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    let column = before.get(line_start..).unwrap_or_default().chars().count() + 1;
-    let clamp = |n: usize| u32::try_from(n).unwrap_or(u32::MAX);
-    (clamp(line), clamp(column))
-}
-
-/// One step of a key path.
-#[derive(Clone, Debug, PartialEq, Eq)]
-enum Step {
-    Key(String),
-    Index(usize),
-}
-
-/// Splits `a.b[2].c` into steps; `None` if it is not a key path.
-fn steps(path: &str) -> Option<Vec<Step>> {
-    let mut out = Vec::new();
-    for part in path.split('.') {
-        let (key, mut rest) = part.split_once('[').map_or((part, ""), |(k, r)| (k, r));
-        if key.is_empty() {
-            return None;
-        }
-        out.push(Step::Key(key.to_owned()));
-        while !rest.is_empty() {
-            let (n, after) = rest.split_once(']')?;
-            out.push(Step::Index(n.trim().parse().ok()?));
-            rest = after.strip_prefix('[').unwrap_or(after);
-            if !after.is_empty() && !after.starts_with('[') {
-                return None;
-            }
-        }
-    }
-    Some(out)
-}
-
 /// The byte range of the deepest part of `path` (a key path under the table `entries`) that
 /// the document has: a scalar's value, or the key of a table or array (or of the last key
-/// found, with `at_key`).
-pub(crate) fn locate(entries: &[Entry], path: &str, at_key: bool) -> Option<Range<usize>> {
-    let steps = steps(path)?;
+/// found, with `at_key`). The scenario crate's parser does the same on toml's own tree.
+pub(crate) fn locate(entries: &[Entry], path: &KeyPath, at_key: bool) -> Option<Range<usize>> {
     let mut best = None;
     let mut table = entries;
     let mut array: Option<&[Item]> = None;
-    for step in &steps {
-        let found: &Item = match (step, array) {
-            (Step::Key(k), None) => {
+    for segment in path.segments() {
+        let found: &Item = match (segment, array) {
+            (Segment::Key(k), None) => {
                 let Some(e) = table.iter().find(|e| &e.key == k) else {
                     return best;
                 };
@@ -221,7 +183,7 @@ pub(crate) fn locate(entries: &[Entry], path: &str, at_key: bool) -> Option<Rang
                 });
                 &e.item
             }
-            (Step::Index(i), Some(items)) => {
+            (Segment::Index(i), Some(items)) => {
                 let Some(it) = items.get(*i) else {
                     return best;
                 };

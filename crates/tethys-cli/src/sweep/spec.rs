@@ -27,12 +27,13 @@
 //! different random draws).
 
 use super::doc::{self, Entry, Item, Node};
-use crate::error::{CliError, suggest};
+use crate::error::CliError;
 use crate::load;
 use crate::overrides::{self, Override};
 use core::ops::Range;
 use std::path::{Path, PathBuf};
-use tethys_scenario::{Scenario, ScenarioError};
+use tethys_scenario::text::{did_you_mean, line_and_column, suggest};
+use tethys_scenario::{KeyPath, Scenario, ScenarioError};
 use tethys_sim::SplitMix64;
 
 /// The largest number of runs a sweep may have.
@@ -242,12 +243,12 @@ struct Ctx<'a> {
 
 impl Ctx<'_> {
     fn at(&self, span: &Range<usize>, message: impl core::fmt::Display) -> CliError {
-        let (l, c) = doc::line_col(self.text, span.start);
+        let (l, c) = self.pos(span);
         CliError::in_file(self.file, format!("line {l}, column {c}: {message}"))
     }
 
     fn pos(&self, span: &Range<usize>) -> (u32, u32) {
-        doc::line_col(self.text, span.start)
+        line_and_column(self.text, span.start)
     }
 }
 
@@ -271,15 +272,16 @@ pub(crate) fn parse(
     if looks_like_a_scenario && !root.iter().any(|e| e.key == "scenario") {
         return Err(CliError::in_file(
             file,
-            "this is a scenario file, not a sweep file (a sweep file names its scenario with a              top-level `scenario` key): run it with `tethys run` or `tethys compare`, or see              the \"Sweeps\" section of docs/scenarios.md",
+            "this is a scenario file, not a sweep file (a sweep file names its scenario with a \
+             top-level `scenario` key): run it with `tethys run` or `tethys compare`, or see \
+             the \"Sweeps\" section of docs/scenarios.md",
         ));
     }
     for e in root {
         if !TOP_KEYS.contains(&e.key.as_str()) {
-            let hint = suggest(&e.key, TOP_KEYS).map_or_else(
-                || format!(" (a sweep file has: {})", TOP_KEYS.join(", ")),
-                |s| format!(", did you mean `{s}`?"),
-            );
+            let hint = did_you_mean(suggest(&e.key, TOP_KEYS), || {
+                format!(" (a sweep file has: {})", TOP_KEYS.join(", "))
+            });
             return Err(cx.at(&e.key_span, format!("unknown key `{}`{hint}", e.key)));
         }
     }
@@ -535,7 +537,8 @@ fn inline_scenario(
         let at_key = matches!(e, ScenarioError::UnknownKey { .. });
         let pos = e
             .path()
-            .and_then(|p| doc::locate(entries, p, at_key))
+            .and_then(|p| KeyPath::parse_any_keys(p).ok())
+            .and_then(|p| doc::locate(entries, &p, at_key))
             .map(|span| cx.pos(&span));
         let e = relocate(e, pos);
         let prefix = if pos.is_some() { "" } else { "in [scenario]: " };
@@ -583,10 +586,9 @@ fn controllers(cx: &Ctx<'_>, base: &Scenario, item: &Item) -> Result<Vec<usize>,
             ));
         };
         let Some(i) = base.controller_index(name) else {
-            let hint = suggest(name, names.iter().copied()).map_or_else(
-                || format!(" (the scenario has: {})", names.join(", ")),
-                |s| format!(", did you mean `{s}`?"),
-            );
+            let hint = did_you_mean(suggest(name, names.iter().copied()), || {
+                format!(" (the scenario has: {})", names.join(", "))
+            });
             return Err(cx.at(&it.span, format!("no controller named `{name}`{hint}")));
         };
         if out.contains(&i) {
@@ -731,10 +733,9 @@ fn distribution(cx: &Ctx<'_>, path: &str, item: &Item) -> Result<Distribution, C
         .iter()
         .find(|e| !DISTRIBUTIONS.contains(&e.key.as_str()))
     {
-        let hint = suggest(&bad.key, DISTRIBUTIONS).map_or_else(
-            || format!(" ({path} must be {expected})"),
-            |s| format!(", did you mean `{s}`?"),
-        );
+        let hint = did_you_mean(suggest(&bad.key, DISTRIBUTIONS), || {
+            format!(" ({path} must be {expected})")
+        });
         return Err(cx.at(
             &bad.key_span,
             format!(

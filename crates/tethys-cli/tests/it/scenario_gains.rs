@@ -130,7 +130,7 @@ fn gains_json_has_the_required_fields() {
     assert_eq!(j["gains"]["k2"], 100.0);
     // The same report as the library's run method, byte for byte: one implementation.
     use clap::Parser;
-    let parsed = tethys_gains::cli::GainsArgs::try_parse_from(args).unwrap();
+    let parsed = tethys_cli::gains::GainsArgs::try_parse_from(args).unwrap();
     let mut direct = Vec::new();
     parsed.run(&mut direct).unwrap();
     assert_eq!(r.stdout.as_bytes(), direct.as_slice());

@@ -220,7 +220,8 @@ fn torque_uses_current_states_then_states_advance() {
         assert!((i_s - sum_s).amax() < 1e-15 && (i_unit - sum_unit).amax() < 1e-15);
         let tau = c.step(&ctx).unwrap();
         let tm = c.telemetry();
-        assert_eq!((tm.alpha, tm.beta), (Some(alpha), Some(beta)));
+        assert_eq!(tm.states.names(), ["alpha", "beta"]);
+        assert_eq!(tm.states.values(), [alpha, beta]);
         let m0 = model.mass_matrix(&ctx.state.q);
         let a_re = alpha.component_mul(&normalized_pow(&tm.s, 0.5))
             + p.k1 * tm.s
@@ -378,8 +379,8 @@ fn telemetry_reports_the_parts() {
             .unwrap();
         let tm = c.telemetry();
         assert!((tau - tm.tau_eq - tm.tau_re).amax() < 1e-12, "{name}");
-        assert_eq!(tm.alpha.is_some(), name == "CNFT-ASTA");
-        assert_eq!(tm.beta.is_some(), name == "CNFT-ASTA");
+        assert_eq!(tm.states.get("alpha").is_some(), name == "CNFT-ASTA");
+        assert_eq!(tm.states.get("beta").is_some(), name == "CNFT-ASTA");
     }
     let m = ConstantMass::coupled();
     let mut smc: ExponentialReachingSmc<_, Linear, 2> = Smc::paper(m);
@@ -406,4 +407,53 @@ fn the_paper_short_names_are_the_same_controllers() {
     assert_eq!(*nftsm.surface(), Nftsm::paper());
     assert_eq!(*nsm.params(), *Nsmc::paper(arm()).params());
     assert_eq!(*nftsm.params(), *Nftsmc::paper(arm()).params());
+}
+
+/// A boxed controller, `Box<dyn Controller<N>>`, is a controller that forwards every call.
+#[test]
+fn boxed_controllers_forward_every_call() {
+    fn run(c: &mut impl Controller<2>, ctx: &ControlContext<2>) -> (Vector<2>, Telemetry<2>) {
+        (c.step(ctx).unwrap(), c.telemetry())
+    }
+    let ctx = context(
+        Vector::<2>::new(0.4, 0.1),
+        Vector::<2>::new(-0.3, 0.2),
+        None,
+    );
+    let mut direct = CnftAsta::paper(arm());
+    let mut boxed: Box<dyn Controller<2>> = Box::new(CnftAsta::paper(arm()));
+    for _ in 0..3 {
+        assert_eq!(run(&mut direct, &ctx), run(&mut boxed, &ctx));
+    }
+    assert_ne!(boxed.telemetry(), Telemetry::default());
+    boxed.reset();
+    direct.reset();
+    assert_eq!(boxed.telemetry(), direct.telemetry());
+    assert_eq!(run(&mut direct, &ctx), run(&mut boxed, &ctx));
+}
+
+/// With the `serde` feature (on in the workspace, where the scenario files need it), the
+/// parameters read and write as plain tables, with the enums as the scenario files spell them.
+#[cfg(feature = "serde")]
+#[test]
+fn parameters_read_and_write_with_serde() {
+    use tethys_controllers::{Adaptation, BetaPlacement};
+    let params = CnftAstaParams {
+        adaptation: Adaptation::Scalar,
+        beta_placement: BetaPlacement::InsideIntegral,
+        ..CnftAstaParams::paper()
+    };
+    let json = serde_json::to_value(params).unwrap();
+    assert_eq!(json["adaptation"], "scalar");
+    assert_eq!(json["beta_placement"], "inside-integral");
+    assert_eq!(json["k1"], 15.0);
+    assert_eq!(
+        serde_json::from_value::<CnftAstaParams>(json).unwrap(),
+        params
+    );
+    let reaching: ReachingParams =
+        serde_json::from_str(r#"{"k": 20.0, "gamma": 2.0, "eta": 0.1}"#).unwrap();
+    assert_eq!(reaching, ReachingParams::paper());
+    assert!(serde_json::from_str::<Adaptation>(r#""per-joint""#).is_ok());
+    assert!(serde_json::from_str::<Adaptation>(r#""per_joint""#).is_err());
 }

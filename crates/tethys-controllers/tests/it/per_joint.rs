@@ -133,5 +133,23 @@ fn per_joint_exponential_laws_act_on_their_joint() {
     let s = Vector::<3>::new(0.1, -0.2, 0.0);
     let a = per_joint.acceleration(&s);
     assert_eq!(a, Vector::<3>::new(20.0 * 0.1 + 2.1, -0.2 - 0.1, 0.0));
-    assert_eq!(per_joint.adaptive_gains(), None);
+    assert!(per_joint.states().is_empty());
+}
+
+/// A [`PerJointLaw`] of super-twisting laws reports each law's `alpha` and `beta` on its joint.
+#[test]
+fn per_joint_laws_report_their_named_states_joint_by_joint() {
+    let law = |alpha0: f64, beta0: f64| {
+        AdaptiveSuperTwisting::<1>::new(CnftAstaParams {
+            alpha0,
+            beta0,
+            ..CnftAstaParams::paper()
+        })
+        .unwrap()
+    };
+    let per_joint = PerJointLaw::new([law(0.5, 1.0), law(0.0, 2.0), law(3.0, 0.25)]);
+    let states = per_joint.states();
+    assert_eq!(states.names(), ["alpha", "beta"]);
+    assert_eq!(states.get("alpha"), Some(Vector::<3>::new(0.5, 0.0, 3.0)));
+    assert_eq!(states.get("beta"), Some(Vector::<3>::new(1.0, 2.0, 0.25)));
 }

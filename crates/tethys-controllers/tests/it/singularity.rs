@@ -126,8 +126,9 @@ proptest! {
                 prop_assert!(matches!(tau, Ok(t) if finite(&t)), "{name} at {ctx:?}: {tau:?}");
                 let tm = controller.telemetry();
                 prop_assert!(finite(&tm.s) && finite(&tm.tau_eq) && finite(&tm.tau_re), "{name}: {tm:?}");
-                prop_assert!(tm.alpha.is_none_or(|a| finite(&a) && a.min() >= 0.0));
-                prop_assert!(tm.beta.is_none_or(|b| finite(&b) && b.min() >= 0.0));
+                for (_, gain) in tm.states.iter() {
+                    prop_assert!(finite(&gain) && gain.min() >= 0.0);
+                }
             }
         }
     }

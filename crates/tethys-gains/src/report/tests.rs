@@ -2,6 +2,11 @@
 
 use super::*;
 
+/// The report as JSON, as the binaries write it (feature `serde`).
+fn json(report: &Report) -> serde_json::Value {
+    serde_json::to_value(report).unwrap()
+}
+
 fn notes18() -> Report {
     check(
         &GainBounds::new(1.0, 1.5, 0.2).unwrap(),
@@ -21,7 +26,7 @@ fn json_fields() {
         )
         .unwrap(),
     ] {
-        let v: serde_json::Value = serde_json::from_str(&report.to_json().unwrap()).unwrap();
+        let v: serde_json::Value = json(&report);
         for key in ["conditions_10", "conditions_11"] {
             let list = v[key].as_array().unwrap();
             assert!(!list.is_empty());
@@ -40,7 +45,7 @@ fn json_fields() {
         assert_eq!(v["all_hold"].as_bool().unwrap(), report.all_hold);
         assert_eq!(v["caveats"].as_array().unwrap().len(), CAVEATS.len());
     }
-    let v: serde_json::Value = serde_json::from_str(&notes18().to_json().unwrap()).unwrap();
+    let v: serde_json::Value = json(&notes18());
     assert_eq!(v["all_hold"], true);
     assert!(v["omega_min_eig"].as_f64().unwrap() > 0.0);
     assert_eq!(v["bounds"]["lambda_M"], 1.5);
@@ -56,7 +61,7 @@ fn infinite_threshold_is_null_in_json() {
     )
     .unwrap();
     assert!(r.conditions_11[4].threshold.is_infinite());
-    let v: serde_json::Value = serde_json::from_str(&r.to_json().unwrap()).unwrap();
+    let v: serde_json::Value = json(&r);
     assert!(v["conditions_11"][4]["threshold"].is_null());
     assert!(r.summary.iter().any(|l| l.contains("k1 must grow first")));
 }
@@ -160,7 +165,7 @@ fn issue_16_underflowing_rate_cannot_decide() {
     let text = r.render_text();
     assert!(text.contains("Cannot decide"), "{text}");
     assert!(!text.contains("Frozen-gain certificate:"), "{text}");
-    let json: serde_json::Value = serde_json::from_str(&r.to_json().unwrap()).unwrap();
+    let json: serde_json::Value = json(&r);
     assert_eq!(json["certified"], false);
     assert_eq!(json["verdict"], "cannot_decide");
     assert!(json["undecided_reason"].as_str().unwrap().contains("rho1"));

@@ -219,3 +219,63 @@ fn non_finite_input_does_not_panic() {
     }
     let _: Matrix<2> = arm.mass_matrix(&ok);
 }
+
+/// `&T` and `Box<T>` (also `Box<dyn Dynamics<N>>`) forward every method, fast paths included,
+/// to the bit.
+#[test]
+fn references_and_boxes_forward_every_method() {
+    fn all<D: Dynamics<2>>(d: D, anchor: &TrigAnchor<2>) -> Vec<u64> {
+        let (q, qd, tau) = (
+            Vector::<2>::new(0.3, -1.1),
+            Vector::<2>::new(0.7, 0.2),
+            Vector::<2>::new(2.0, -1.0),
+        );
+        let (m, b) = d.mass_and_bias(&q, &qd);
+        [
+            d.mass_matrix(&q).as_slice().to_vec(),
+            d.coriolis_matrix(&q, &qd).as_slice().to_vec(),
+            d.gravity(&q).as_slice().to_vec(),
+            d.hydrodynamics(&q, &qd).as_slice().to_vec(),
+            d.friction(&q, &qd).as_slice().to_vec(),
+            d.bias(&q, &qd).as_slice().to_vec(),
+            m.as_slice().to_vec(),
+            b.as_slice().to_vec(),
+            d.inverse_dynamics(&q, &qd, &tau).as_slice().to_vec(),
+            d.forward_dynamics(&q, &qd, &tau)
+                .unwrap()
+                .as_slice()
+                .to_vec(),
+            d.forward_dynamics_near(anchor, &q, &qd, &tau)
+                .unwrap()
+                .as_slice()
+                .to_vec(),
+            vec![f64::from(u8::from(d.uses_trig_anchor()))],
+        ]
+        .concat()
+        .iter()
+        .map(|x| x.to_bits())
+        .collect()
+    }
+    let arm = UnderwaterTwoLink::paper();
+    let anchor = TrigAnchor::new(&Vector::<2>::new(0.25, -1.0));
+    let direct = all(arm, &anchor);
+    #[allow(clippy::needless_borrows_for_generic_args)] // the `&T` impl is the point
+    let by_reference = all(&arm, &anchor);
+    assert_eq!(by_reference, direct);
+    assert_eq!(all(Box::new(arm), &anchor), direct);
+    let boxed: Box<dyn Dynamics<2>> = Box::new(arm);
+    assert_eq!(all(boxed, &anchor), direct);
+}
+
+/// With the `serde` feature, the two-link parameters read and write as a plain table with
+/// Table 1's names.
+#[cfg(feature = "serde")]
+#[test]
+fn two_link_parameters_read_and_write_with_serde() {
+    let p = TwoLinkParams::paper();
+    let json = serde_json::to_value(p).unwrap();
+    assert_eq!(json["m1"], p.m1);
+    assert_eq!(json["drag_coeff"], p.drag_coeff);
+    assert_eq!(serde_json::from_value::<TwoLinkParams>(json).unwrap(), p);
+    assert!(serde_json::from_str::<TwoLinkParams>(r#"{"m1": 1.0}"#).is_err());
+}

@@ -121,28 +121,6 @@ fn a_flat_curve_gets_a_non_empty_y_range() {
 }
 
 #[test]
-fn writing_into_a_missing_folder_is_an_io_error() {
-    let dir = std::env::temp_dir().join("tethys-plot-no-such-dir-7f3a");
-    let path = dir.join("figure.svg");
-    let result = Figure::new("", vec![vec![panel()]]).write_svg(&path);
-    match result {
-        Err(PlotError::Io { path: p, .. }) => assert_eq!(p, path),
-        other => panic!("expected an I/O error, got {other:?}"),
-    }
-}
-
-#[test]
-fn writing_a_figure_creates_the_file() {
-    let path = std::env::temp_dir().join(format!("tethys-plot-test-{}.svg", std::process::id()));
-    Figure::new("file", vec![vec![panel()]])
-        .write_svg(&path)
-        .unwrap();
-    let text = std::fs::read_to_string(&path).unwrap();
-    std::fs::remove_file(&path).unwrap();
-    assert!(text.contains("file"));
-}
-
-#[test]
 fn rounding_noise_at_zero_is_labelled_zero() {
     assert_eq!(tick_label(super::snap(6.94e-18, 0.12)), "0");
     assert_eq!(tick_label(super::snap(0.02, 0.12)), "0.02");

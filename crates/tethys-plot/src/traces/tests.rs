@@ -4,7 +4,7 @@ use crate::{
     FigureKind, FigureOptions, PlotError, Rgb, Run, Zoom, disturbance_figure, error_figure, figure,
     gains_figure, torque_figure, tracking_figure,
 };
-use tethys_controllers::Telemetry;
+use tethys_controllers::{NamedStates, Telemetry};
 use tethys_core::{JointState, Reference, Vector};
 use tethys_sim::Sample;
 
@@ -31,8 +31,12 @@ fn trace(offset: f64, adaptive: bool) -> Vec<Sample<2>> {
                 reference: Reference::new(qd, Vector::zeros(), Vector::zeros()),
                 tau,
                 telemetry: Telemetry {
-                    alpha: adaptive.then(|| Vector::from_element(0.5 * t)),
-                    beta: adaptive.then(|| Vector::from_element(0.5 * t)),
+                    states: if adaptive {
+                        let gain = Vector::from_element(0.5 * t);
+                        NamedStates::new(&["alpha", "beta"], [gain, gain])
+                    } else {
+                        NamedStates::none()
+                    },
                     ..Telemetry::default()
                 },
                 dhat: adaptive.then(|| dtrue * 0.99),
@@ -137,6 +141,33 @@ fn the_gains_figure_has_alpha_and_beta_panels() {
     assert_eq!(fig.rows[1][0].title, "(c) α, t ∈ [1.995, 2.995] s");
 }
 
+/// Another controller's named states get a panel each, by name, in the order first named.
+#[test]
+fn the_gains_figure_has_a_panel_per_named_state() {
+    let mut custom = trace(0.1, false);
+    for s in &mut custom {
+        let v = Vector::from_element(s.t);
+        s.telemetry.states = NamedStates::new(&["integral", "gamma", "beta"], [v, -v, v]);
+    }
+    let proposed = trace(0.1, true);
+    let runs = [
+        Run::new("custom", &custom),
+        Run::new("cnft-asta", &proposed),
+    ];
+    let zoomed = FigureOptions::new("G").with_zoom(Zoom::Middle(1.0));
+    let fig = gains_figure(&runs, &zoomed).unwrap();
+    let titles: Vec<&str> = fig
+        .rows
+        .iter()
+        .flatten()
+        .map(|p| p.title.as_str())
+        .collect();
+    assert_eq!(titles[..4], ["(a) integral", "(b) gamma", "(c) β", "(d) α"]);
+    assert_eq!(titles[4], "(e) integral, t ∈ [1.995, 2.995] s");
+    let svg = fig.to_svg().unwrap();
+    assert!(svg.contains("custom integral1") && svg.contains("cnft-asta α2"));
+}
+
 #[test]
 fn missing_data_is_a_typed_error() {
     let smc = trace(0.3, false);
@@ -236,8 +267,7 @@ fn trace6(offset: f64, adaptive: bool) -> Vec<Sample<6>> {
             ),
             tau: widen(s.tau),
             telemetry: Telemetry {
-                alpha: s.telemetry.alpha.map(widen),
-                beta: s.telemetry.beta.map(widen),
+                states: s.telemetry.states.map(|v| widen(*v)),
                 ..Telemetry::default()
             },
             dhat: s.dhat.map(widen),

@@ -2,7 +2,8 @@
 //! thresholds are where the verdicts flip.
 
 use super::*;
-use crate::experiment::{ControllerResult, Derived, Experiment};
+use crate::experiment::{ControllerResult, Experiment};
+use tethys_controllers::NamedStates;
 use tethys_core::{JointState, Vector};
 use tethys_scenario::ControllerKind;
 use tethys_sim::{DivergenceReason, Metrics, Outcome, StopReason};
@@ -27,6 +28,13 @@ fn result(kind: ControllerKind, compensate: bool, value: f64) -> ControllerResul
             torque_total_variation: v,
             torque_sign_reversals: [1000, 1000],
             observer_error_rms: Some(Vector::from_element(0.01)),
+            disturbance_rms: Vector::from_element(1.0),
+            observer_relative_error: Some(Vector::from_element(0.05)),
+            torque_hf_ratio: Vector::from_element(0.5),
+            initial_abs_error: Vector::from_element(0.15),
+            reaching_time: [Some(value), Some(value)],
+            state_min: NamedStates::none(),
+            state_max: NamedStates::none(),
         },
         outcome: Outcome {
             stop: StopReason::Completed,
@@ -34,16 +42,7 @@ fn result(kind: ControllerKind, compensate: bool, value: f64) -> ControllerResul
             final_state: JointState::zeros(),
             final_time: 20.0,
         },
-        derived: Derived {
-            dtrue_rms: [1.0, 1.0],
-            observer_relative_error: Some([0.05, 0.05]),
-            torque_hf_ratio: [0.5, 0.5],
-            reaching_time: [Some(value), Some(value)],
-            initial_error: [0.15, 0.15],
-            alpha_range: None,
-            beta_range: None,
-            trace_hash: 0,
-        },
+        trace_hash: 0,
     }
 }
 
@@ -141,11 +140,11 @@ fn eci_percentages_reproduce_within_five_points() {
 #[test]
 fn observer_overlap_flips_at_ten_percent() {
     let mut exp = experiment(10.0, 5.0);
-    proposed_mut(&mut exp).derived.observer_relative_error = Some([0.099, 0.0999]);
+    proposed_mut(&mut exp).metrics.observer_relative_error = Some(Vector::<2>::new(0.099, 0.0999));
     assert_eq!(verdict(&exp, ClaimId::ObserverOverlap), Verdict::Holds);
-    proposed_mut(&mut exp).derived.observer_relative_error = Some([0.099, 0.101]);
+    proposed_mut(&mut exp).metrics.observer_relative_error = Some(Vector::<2>::new(0.099, 0.101));
     assert_eq!(verdict(&exp, ClaimId::ObserverOverlap), Verdict::Partly);
-    proposed_mut(&mut exp).derived.observer_relative_error = None;
+    proposed_mut(&mut exp).metrics.observer_relative_error = None;
     assert_eq!(
         verdict(&exp, ClaimId::ObserverOverlap),
         Verdict::NotApplicable
@@ -170,11 +169,11 @@ fn fastest_reaching_compares_reaching_times_and_skips_zero_initial_errors() {
     let mut exp = experiment(2.0, 1.0);
     assert_eq!(verdict(&exp, ClaimId::FastestReaching), Verdict::Holds);
     // A baseline that never reaches counts as slower; a proposed one that never does, as not.
-    exp.results[0].derived.reaching_time = [None, None];
+    exp.results[0].metrics.reaching_time = [None, None];
     assert_eq!(verdict(&exp, ClaimId::FastestReaching), Verdict::Holds);
-    proposed_mut(&mut exp).derived.reaching_time = [None, Some(1.0)];
+    proposed_mut(&mut exp).metrics.reaching_time = [None, Some(1.0)];
     assert_eq!(verdict(&exp, ClaimId::FastestReaching), Verdict::Partly);
-    proposed_mut(&mut exp).derived.initial_error = [0.0, 0.0];
+    proposed_mut(&mut exp).metrics.initial_abs_error = Vector::zeros();
     assert_eq!(
         verdict(&exp, ClaimId::FastestReaching),
         Verdict::NotApplicable

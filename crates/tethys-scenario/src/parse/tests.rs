@@ -1,17 +1,8 @@
-//! Unit tests of positions and of the classification of serde messages.
+//! Unit tests of the classification of serde messages.
 
-use super::{classify, line_col};
+use super::classify;
 use crate::error::ScenarioError;
 use crate::path::KeyPath;
-
-#[test]
-fn line_col_counts_from_one_in_characters() {
-    let text = "a = 1\nβγ = 2\n";
-    assert_eq!(line_col(text, 0), (1, 1));
-    assert_eq!(line_col(text, 6), (2, 1));
-    // "βγ" is 4 bytes; byte 10 is the space after it, the 3rd character.
-    assert_eq!(line_col(text, 10), (2, 3));
-}
 
 #[test]
 fn unknown_field_message_gives_key_expected_list_and_suggestion() {

@@ -29,8 +29,8 @@ fn run_all_gives_one_output_per_controller_in_order() {
         assert_eq!(r.samples[0].state.q[0], 0.15);
     }
     // Only the proposed controller has adaptive gains.
-    assert!(runs[3].samples[5].telemetry.alpha.is_some());
-    assert!(runs[0].samples[5].telemetry.alpha.is_none());
+    assert!(runs[3].samples[5].telemetry.states.get("alpha").is_some());
+    assert!(runs[0].samples[5].telemetry.states.get("alpha").is_none());
 }
 
 #[test]
@@ -161,7 +161,10 @@ fn the_adaptive_law_runs_on_every_surface() {
         assert_eq!(Scenario::from_toml_str(&s.to_toml_string()).unwrap(), s);
         let r = run_controller(&s, 0).unwrap();
         assert!(r.outcome.is_completed(), "{surface}");
-        assert!(r.samples[10].telemetry.alpha.is_some(), "{surface}");
+        assert!(
+            r.samples[10].telemetry.states.get("alpha").is_some(),
+            "{surface}"
+        );
         iae.push(r.metrics.iae);
     }
     // Different surfaces, different loops; no `kind` is the NFTSM surface.

@@ -114,7 +114,7 @@ fn a_three_joint_urdf_scenario_runs_every_controller_with_and_without_the_hostdo
         assert!(r.samples.iter().all(|x| x.dhat.is_some()), "{}", r.name);
     }
     assert!(with[3].compensate);
-    assert!(with[3].samples[10].telemetry.alpha.is_some());
+    assert!(with[3].samples[10].telemetry.states.get("alpha").is_some());
 
     let without = arm3(&ARM3.replace(
         "[[controllers]]\nkind = \"cnft-asta\"",

@@ -3,7 +3,7 @@
 use super::{Metrics, MetricsAccumulator};
 use crate::{Recorder, Sample};
 use proptest::prelude::*;
-use tethys_controllers::Telemetry;
+use tethys_controllers::{NamedStates, Telemetry};
 use tethys_core::{JointState, Reference, Vector};
 
 /// A sample with error `e` (reference 0), torque `tau`, and optional Δ̂ against Δ_true = 0.
@@ -77,7 +77,12 @@ fn accumulator_equals_from_samples_and_rows_list_every_metric() {
     let m = acc.finish();
     assert_eq!(m, Metrics::from_samples(&samples, 0.5, 1.0));
     let rows = m.rows();
-    assert_eq!(rows.len(), 9 * 2);
+    // 12 metrics on both joints, and the reaching time (e = 0 at t = 1.5 s) on both.
+    assert_eq!(rows.len(), 12 * 2 + 2);
+    let names: Vec<&str> = rows.iter().map(|r| r.name).collect();
+    let mut listed = super::METRIC_NAMES.to_vec();
+    listed.retain(|n| names.contains(n));
+    assert_eq!(listed, super::METRIC_NAMES, "every metric has a row");
     let find = |name: &str, joint: usize| {
         rows.iter()
             .find(|r| r.name == name && r.joint == joint)
@@ -90,6 +95,7 @@ fn accumulator_equals_from_samples_and_rows_list_every_metric() {
         Some(m.observer_error_rms.unwrap()[0])
     );
     assert_eq!(find("IAE", 3), None);
+    assert_eq!(find("reaching_time", 2), Some(1.5));
 }
 
 #[test]
@@ -110,7 +116,9 @@ fn missing_quantities_give_none() {
     assert_eq!(m.max_abs_error_after_transient, None);
     assert_eq!(m.torque_total_variation[0], 0.0);
     assert_eq!(m.torque_sign_reversals, [0]);
-    assert_eq!(m.rows().len(), 7);
+    assert_eq!(m.observer_relative_error, None);
+    assert_eq!(m.reaching_time, [None]);
+    assert_eq!(m.rows().len(), 9);
     let empty = Metrics::<1>::from_samples(&[], 1.0, 0.0);
     assert_eq!(empty.samples, 0);
     assert_eq!(empty.rmse[0], 0.0);
@@ -185,4 +193,123 @@ proptest! {
         let first_to_last = (tau[tau.len() - 1] - tau[0]).abs();
         prop_assert!(m1.torque_total_variation[0] >= first_to_last - 1e-9);
     }
+}
+
+/// 1000 samples at Ts = 0.01 s with error `e(t)`, torque `tau(k)`, Δ = 1 and Δ̂ = 1 + `bias`.
+fn long_trace(e: impl Fn(f64) -> f64, tau: impl Fn(u32) -> f64, bias: f64) -> Vec<Sample<2>> {
+    (0..1000_u32)
+        .map(|k| {
+            let t = f64::from(k) * 0.01;
+            let mut s = sample(
+                u64::from(k),
+                t,
+                Vector::from_element(e(t)),
+                Vector::from_element(tau(k)),
+                Some(Vector::from_element(1.0 + bias)),
+            );
+            s.dtrue = Vector::from_element(1.0);
+            s
+        })
+        .collect()
+}
+
+fn long_metrics(samples: &[Sample<2>]) -> Metrics<2> {
+    let m = Metrics::from_samples(samples, 0.01, 2.0);
+    let config = crate::SimConfig::new(10.0, 0.01, 1).unwrap();
+    let mut reserved = MetricsAccumulator::for_config(&config, 2.0);
+    for s in samples {
+        reserved.record(s);
+    }
+    assert_eq!(reserved.finish(), m, "for_config and new agree");
+    m
+}
+
+#[test]
+fn the_reaching_time_is_the_first_time_within_a_tenth_of_the_initial_error() {
+    // e = 0.2 e^{-t}: 10 % at t = ln 10 = 2.3026 s, first sample at or after: 2.31 s.
+    let m = long_metrics(&long_trace(|t| 0.2 * (-t).exp(), |_| 1.0, 0.0));
+    assert_eq!(m.initial_abs_error, Vector::<2>::from_element(0.2));
+    assert_eq!(m.reaching_time, [Some(2.31), Some(2.31)]);
+    // Never within 10 %: None; no initial error: None.
+    let never = long_metrics(&long_trace(|_| 0.2, |_| 1.0, 0.0));
+    assert_eq!(never.reaching_time, [None, None]);
+    let none = long_metrics(&long_trace(|_| 0.0, |_| 1.0, 0.0));
+    assert_eq!(none.reaching_time, [None, None]);
+}
+
+#[test]
+fn a_smooth_torque_has_no_high_frequency_share_and_a_chattering_one_has_much() {
+    let smooth = long_metrics(&long_trace(|_| 0.0, |_| 5.0, 0.0));
+    assert!(
+        smooth.torque_hf_ratio.amax() < 1e-12,
+        "{}",
+        smooth.torque_hf_ratio
+    );
+    let chatter = long_metrics(&long_trace(
+        |_| 0.0,
+        |k| 5.0 + if k % 2 == 0 { 1.0 } else { -1.0 },
+        0.0,
+    ));
+    // ±1 around 5, 11-sample window: τ̄ = 5 ∓ 1/11 (six samples of the other sign), so
+    // |τ − τ̄| = 1 + 1/11 everywhere, while rms(τ) = √26.
+    let expected = (1.0 + 1.0 / 11.0) / 26.0_f64.sqrt();
+    for ratio in chatter.torque_hf_ratio.iter() {
+        assert!((ratio - expected).abs() < 1e-9, "{ratio} vs {expected}");
+    }
+    // Fewer samples than the window: no interior sample, a share of 0; one more, one centre.
+    let short = long_trace(|_| 0.0, |k| f64::from(k % 2), 0.0);
+    assert_eq!(long_metrics(&short[..10]).torque_hf_ratio.amax(), 0.0);
+    assert!(long_metrics(&short[..11]).torque_hf_ratio.amax() > 0.0);
+}
+
+/// Law: the streaming moving average is the direct one, `τ̄_k = mean(τ_{k−h} ..= τ_{k+h})`.
+#[test]
+fn the_high_frequency_share_is_that_of_the_centred_moving_average() {
+    let tau = |k: u32| (0.37 * f64::from(k)).sin() + if k.is_multiple_of(3) { 0.5 } else { 0.0 };
+    let samples = long_trace(|_| 0.0, tau, 0.0);
+    let values: Vec<f64> = samples.iter().map(|s| s.tau[0]).collect();
+    let half = 5;
+    let (mut hf, mut total) = (0.0, 0.0);
+    for k in half..values.len() - half {
+        let mean = values[k - half..=k + half].iter().sum::<f64>() / 11.0;
+        hf += (values[k] - mean).powi(2);
+        total += values[k].powi(2);
+    }
+    let expected = (hf / total).sqrt();
+    let got = long_metrics(&samples).torque_hf_ratio[0];
+    assert!(
+        (got - expected).abs() < 1e-12 * expected,
+        "{got} vs {expected}"
+    );
+}
+
+#[test]
+fn the_observer_error_is_relative_to_the_true_disturbance() {
+    let m = long_metrics(&long_trace(|_| 0.0, |_| 1.0, 0.05));
+    assert_eq!(m.disturbance_rms, Vector::<2>::from_element(1.0));
+    let rel = m.observer_relative_error.unwrap();
+    assert!((rel[0] - 0.05).abs() < 1e-12, "{rel}");
+    let mut calm = long_trace(|_| 0.0, |_| 1.0, 0.05);
+    for s in &mut calm {
+        s.dtrue = Vector::zeros();
+    }
+    let calm = long_metrics(&calm);
+    assert_eq!(calm.observer_relative_error.unwrap()[0], f64::INFINITY);
+}
+
+#[test]
+fn state_ranges_cover_the_steady_state_only() {
+    let mut samples = long_trace(|_| 0.0, |_| 1.0, 0.0);
+    assert!(long_metrics(&samples).state_min.is_empty());
+    for s in &mut samples {
+        s.telemetry.states = NamedStates::new(
+            &["alpha", "beta"],
+            [Vector::from_element(s.t), Vector::<2>::new(1.0, 2.0)],
+        );
+    }
+    let m = long_metrics(&samples);
+    assert_eq!(m.state_min.get("alpha"), Some(Vector::from_element(2.0)));
+    assert_eq!(m.state_max.get("alpha"), Some(Vector::from_element(9.99)));
+    assert_eq!(m.state_min.get("beta"), Some(Vector::<2>::new(1.0, 2.0)));
+    assert_eq!(m.state_max.get("beta"), m.state_min.get("beta"));
 }

@@ -3,7 +3,7 @@
 use super::{TraceHash, has_shared_reference, trace_header, write_trace_csv};
 use crate::{Recorder, Sample};
 use proptest::prelude::*;
-use tethys_controllers::Telemetry;
+use tethys_controllers::{NamedStates, Telemetry};
 use tethys_core::{JointState, Reference, Vector};
 
 fn sample(k: u64, qd: Vector<2>, with_extras: bool) -> Sample<2> {
@@ -22,8 +22,14 @@ fn sample(k: u64, qd: Vector<2>, with_extras: bool) -> Sample<2> {
             s: Vector::<2>::new(0.25, -0.75),
             tau_eq: Vector::zeros(),
             tau_re: Vector::zeros(),
-            alpha: with_extras.then(|| Vector::<2>::new(0.5, 0.6)),
-            beta: with_extras.then(|| Vector::<2>::new(0.7, 0.8)),
+            states: if with_extras {
+                NamedStates::new(
+                    &["alpha", "beta"],
+                    [Vector::<2>::new(0.5, 0.6), Vector::<2>::new(0.7, 0.8)],
+                )
+            } else {
+                NamedStates::none()
+            },
         },
         dhat: with_extras.then(|| Vector::<2>::new(1.0 / 3.0, 2.0)),
         dtrue: Vector::<2>::new(std::f64::consts::PI, -1.0),
@@ -48,7 +54,7 @@ fn parse(csv: &str) -> (Vec<String>, Vec<Vec<f64>>) {
 #[test]
 fn header_for_two_joints_with_a_shared_reference() {
     assert_eq!(
-        trace_header::<2>(true),
+        trace_header::<2>(true, &[]),
         "t,q1,q2,dq1,dq2,qd,e1,e2,u1,u2,s1,s2,dhat1,dhat2,dtrue1,dtrue2,al1,al2,be1,be2"
     );
     let samples = [sample(0, Vector::from_element(0.2), true)];
@@ -63,7 +69,7 @@ fn header_for_two_joints_with_a_shared_reference() {
 #[test]
 fn header_for_two_joints_with_distinct_references() {
     assert_eq!(
-        trace_header::<2>(false),
+        trace_header::<2>(false, &[]),
         "t,q1,q2,dq1,dq2,qd1,qd2,e1,e2,u1,u2,s1,s2,dhat1,dhat2,dtrue1,dtrue2,al1,al2,be1,be2"
     );
     // One sample whose joints differ is enough to switch to qd1, qd2.
@@ -76,7 +82,7 @@ fn header_for_two_joints_with_distinct_references() {
     let mut out = Vec::new();
     write_trace_csv(&mut out, &samples).unwrap();
     let (header, rows) = parse(&String::from_utf8(out).unwrap());
-    assert_eq!(header.join(","), trace_header::<2>(false));
+    assert_eq!(header.join(","), trace_header::<2>(false, &[]));
     assert_eq!(rows[1][5..7], [0.2, 0.3]);
 }
 
@@ -187,4 +193,59 @@ fn non_finite_values_are_empty_fields_and_large_ones_short() {
     assert_eq!(field("dq1").parse::<f64>().unwrap(), 1e-300);
     assert_eq!(field("t"), "0.03");
     assert_eq!(row.len(), header.len());
+}
+
+/// A controller's named states other than `alpha` and `beta` get columns of their own after
+/// those of NOTES 24, and enter the hash; `al`, `be` are then 0.
+#[test]
+fn other_named_states_follow_the_notes_24_columns() {
+    let mut s = sample(2, Vector::from_element(0.0), false);
+    s.telemetry.states = NamedStates::new(
+        &["integral", "gamma"],
+        [Vector::<2>::new(1.5, -2.5), Vector::<2>::new(0.0, 4.0)],
+    );
+    let mut out = Vec::new();
+    write_trace_csv(&mut out, &[s]).unwrap();
+    let (header, rows) = parse(&String::from_utf8(out).unwrap());
+    assert_eq!(
+        header.join(","),
+        trace_header::<2>(true, &["integral", "gamma"])
+    );
+    assert_eq!(
+        header[header.len() - 8..],
+        [
+            "al1",
+            "al2",
+            "be1",
+            "be2",
+            "integral1",
+            "integral2",
+            "gamma1",
+            "gamma2"
+        ]
+    );
+    assert_eq!(
+        rows[0][rows[0].len() - 8..],
+        [0.0, 0.0, 0.0, 0.0, 1.5, -2.5, 0.0, 4.0]
+    );
+
+    let hash = |s: &Sample<2>| {
+        let mut h = TraceHash::new();
+        h.record(s);
+        h.value()
+    };
+    let mut renamed = s;
+    renamed.telemetry.states = NamedStates::new(
+        &["integral", "delta"],
+        [Vector::<2>::new(1.5, -2.5), Vector::<2>::new(0.0, 4.0)],
+    );
+    let mut changed = s;
+    changed.telemetry.states = NamedStates::new(
+        &["integral", "gamma"],
+        [Vector::<2>::new(1.5, -2.5), Vector::<2>::new(0.0, 4.5)],
+    );
+    let plain = sample(2, Vector::from_element(0.0), false);
+    assert_ne!(hash(&s), hash(&renamed));
+    assert_ne!(hash(&s), hash(&changed));
+    assert_ne!(hash(&s), hash(&plain));
 }

@@ -143,7 +143,6 @@ impl Controller<1> for Pd1 {
 pub(crate) struct DifferenceObserver<P> {
     pub(crate) nominal: P,
     previous: Option<(JointState<2>, Vector<2>)>,
-    last: JointState<2>,
     dhat: Vector<2>,
 }
 
@@ -152,16 +151,14 @@ impl<P> DifferenceObserver<P> {
         Self {
             nominal,
             previous: None,
-            last: JointState::zeros(),
             dhat: Vector::zeros(),
         }
     }
 }
 
 impl<P: Dynamics<2>> Observer<2> for DifferenceObserver<P> {
-    fn reset(&mut self, x0: &JointState<2>) {
+    fn reset(&mut self, _x0: &JointState<2>) {
         self.previous = None;
-        self.last = *x0;
         self.dhat = Vector::zeros();
     }
     fn update(&mut self, y: &JointState<2>, tau: &Vector<2>, ts: f64) -> Result<(), ObserverError> {
@@ -170,11 +167,7 @@ impl<P: Dynamics<2>> Observer<2> for DifferenceObserver<P> {
             self.dhat = (y.qd - py.qd) / ts - a0;
         }
         self.previous = Some((*y, *tau));
-        self.last = *y;
         Ok(())
-    }
-    fn estimate(&self) -> JointState<2> {
-        self.last
     }
     fn disturbance(&self) -> Option<Vector<2>> {
         Some(self.dhat)
@@ -240,9 +233,6 @@ impl Observer<1> for NanObserver {
     ) -> Result<(), ObserverError> {
         Ok(())
     }
-    fn estimate(&self) -> JointState<1> {
-        JointState::zeros()
-    }
     fn disturbance(&self) -> Option<Vector<1>> {
         Some(Vector::<1>::new(f64::NAN))
     }
@@ -269,7 +259,8 @@ pub(crate) fn sample_bits<const N: usize>(s: &tethys_sim::Sample<N>) -> Vec<u64>
     ] {
         push(v);
     }
-    for v in [&s.telemetry.alpha, &s.telemetry.beta, &s.dhat] {
+    let states = &s.telemetry.states;
+    for v in [&states.get("alpha"), &states.get("beta"), &s.dhat] {
         match v {
             Some(v) => {
                 bits.push(1);

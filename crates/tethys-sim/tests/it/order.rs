@@ -91,9 +91,6 @@ impl Observer<2> for LogObserver {
         self.1 += 1.0;
         Ok(())
     }
-    fn estimate(&self) -> JointState<2> {
-        JointState::zeros()
-    }
     fn disturbance(&self) -> Option<Vector<2>> {
         Some(Vector::<2>::from_element(self.1))
     }

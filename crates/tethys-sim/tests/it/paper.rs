@@ -84,7 +84,7 @@ fn paper_scenario_runs_with_every_controller() {
     assert!(
         trace
             .iter()
-            .all(|s| s.dhat.is_some() && s.telemetry.alpha.is_some())
+            .all(|s| s.dhat.is_some() && s.telemetry.states.get("alpha").is_some())
     );
     assert!(m.observer_error_rms.unwrap().amax() < 0.1);
     let mut csv = Vec::new();

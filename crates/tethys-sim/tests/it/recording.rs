@@ -2,10 +2,13 @@
 //! decimated stored trace, and the recorder combinators.
 
 use crate::mocks::{Arm2, ComputedTorque, DifferenceObserver, sample_bits};
+use tethys_controllers::Controller;
 use tethys_core::{JointState, Vector};
+use tethys_observers::Observer;
+use tethys_plant::Dynamics;
 use tethys_sim::{
-    ClosedLoop, Discard, EveryKth, Metrics, MetricsAccumulator, PaperDisturbance, PaperTrajectory,
-    Recorder, Sample, SimConfig, TraceHash,
+    ClosedLoop, Discard, Disturbance, EveryKth, Metrics, MetricsAccumulator, NoisySensor,
+    PaperDisturbance, PaperTrajectory, Recorder, Sample, Sensor, SimConfig, TraceHash, Trajectory,
 };
 
 fn paper_like()
@@ -90,4 +93,37 @@ fn recorders_compose_and_discard_changes_nothing() {
     sim.run(&PaperTrajectory, X0, &config, dyn_rec).unwrap();
     assert_eq!(v.len(), 50);
     let _ = Vector::<2>::zeros();
+}
+
+/// Every part of a loop may be boxed (`Box<dyn …>`): the run is the unboxed run, bit for bit.
+#[test]
+fn a_loop_of_boxed_parts_is_the_same_loop() {
+    let config = SimConfig::new(0.5, 0.01, 2).unwrap();
+    let sensor =
+        || NoisySensor::new(3, Vector::<2>::from_element(1e-3), Vector::<2>::zeros()).unwrap();
+    let mut direct = TraceHash::new();
+    paper_like()
+        .with_sensor(sensor())
+        .run(&PaperTrajectory, X0, &config, &mut direct)
+        .unwrap();
+
+    let arm = Arm2::new();
+    let plant: Box<dyn Dynamics<2>> = Box::new(arm);
+    let nominal: Box<dyn Dynamics<2>> = Box::new(arm);
+    let observer: Box<dyn Observer<2>> = Box::new(DifferenceObserver::new(arm));
+    let controller: Box<dyn Controller<2>> = Box::new(ComputedTorque::new(arm, 100.0, 20.0));
+    let disturbance: Box<dyn Disturbance<2>> = Box::new(PaperDisturbance);
+    let sensor: Box<dyn Sensor<2>> = Box::new(sensor());
+    let trajectory: Box<dyn Trajectory<2>> = Box::new(PaperTrajectory);
+    let mut boxed_loop = ClosedLoop::new(plant, nominal, observer, controller)
+        .with_disturbance(disturbance)
+        .with_sensor(sensor);
+    let mut hash_again = TraceHash::new();
+    let mut recorder: Box<dyn Recorder<2> + '_> = Box::new(&mut hash_again);
+    boxed_loop
+        .run(&trajectory, X0, &config, &mut recorder)
+        .unwrap();
+    drop(recorder);
+    assert_eq!(hash_again, direct);
+    assert_eq!(hash_again.samples(), 50);
 }

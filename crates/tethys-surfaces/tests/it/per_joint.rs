@@ -78,3 +78,26 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// `&T` and `Box<T>` (also `Box<dyn SlidingSurface<N>>`) forward every method, to the bit.
+    #[test]
+    fn references_and_boxes_forward_every_method(case in any_surface(), e in vector(), ed in vector()) {
+        fn all(s: impl SlidingSurface<2>, err: &TrackingError<2>) -> [Vector<2>; 6] {
+            let v = s.evaluate(err);
+            [s.value(err), s.gain(err), s.equivalent_acceleration(err), v.s, v.gain, v.equivalent_acceleration]
+        }
+        let err = TrackingError::new(e, ed);
+        let (direct, boxed) = match case {
+            SurfaceCase::Linear(s) => (all(s, &err), all(Box::new(s), &err)),
+            SurfaceCase::Nsm(s) => (all(s, &err), all(Box::new(s), &err)),
+            SurfaceCase::Nftsm(s) => (all(s, &err), all(Box::new(s), &err)),
+        };
+        let dynamic: Box<dyn SlidingSurface<2> + '_> = Box::new(case.surface());
+        for (a, b) in [boxed, all(case.surface(), &err), all(dynamic, &err)].iter().flatten().zip(direct.iter().cycle()) {
+            prop_assert!(same_bits(a, b), "{a} vs {b}");
+        }
+    }
+}

@@ -19,7 +19,10 @@ fn entries_keep_file_order_and_values() {
 #[test]
 fn locate_finds_keys_values_and_array_items() {
     let doc = parse(TEXT).unwrap();
-    let at = |p: &str, k: bool| locate(&doc.root, p, k).map(|s| line_col(TEXT, s.start));
+    let at = |p: &str, k: bool| {
+        let path = KeyPath::parse_any_keys(p).ok()?;
+        locate(&doc.root, &path, k).map(|s| line_and_column(TEXT, s.start))
+    };
     assert_eq!(at("b", false), Some((1, 5)));
     assert_eq!(at("b", true), Some((1, 1)));
     assert_eq!(at("a[1]", false), Some((2, 11)));
@@ -44,4 +47,18 @@ fn an_integer_beyond_toml_says_its_range() {
     assert_eq!(line, 2);
     assert!(message.contains("9223372036854775807"), "{message}");
     assert!(!message.contains("u64"), "{message}");
+}
+
+/// A quoted key may hold any character, and the scenario's errors name it as written: it is
+/// found all the same.
+#[test]
+fn locate_finds_quoted_keys() {
+    let text = "[t]\n\"a b\" = 1\n\"é\" = { x = 2 }\n";
+    let doc = parse(text).unwrap();
+    let at = |p: &str| {
+        let path = KeyPath::parse_any_keys(p).ok()?;
+        locate(&doc.root, &path, true).map(|s| line_and_column(text, s.start))
+    };
+    assert_eq!(at("t.a b"), Some((2, 1)));
+    assert_eq!(at("t.é.x"), Some((3, 9)));
 }

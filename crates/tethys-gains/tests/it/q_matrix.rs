@@ -6,9 +6,7 @@
 //! `P − P² uᵀA⁻¹u/4 > P (1 − P/(2λ_M)) ≥ 0`. Neither `α` nor `k1` matters. As `P → 0`,
 //! `λ_min(Q(P)) ≤ P → 0`: no uniform bound survives an operating range that reaches `ė = 0`.
 
-mod common;
-
-use common::{decades, exact_minors, exact_pd};
+use crate::common::{self, decades, exact_minors, exact_pd};
 use proptest::prelude::*;
 use tethys_gains::{GainBounds, Gains, QRange, check_positive_definite, q_matrix, rows};
 

@@ -6,9 +6,9 @@
 //! paper-scale example `λ_m = 1, λ_M = 1000, δ = 1, α = 1, β = 4.04e12, k1 = 1e5, k2 = 1.616e25`
 //! is pinned, together with what nalgebra's raw `SymmetricEigen` says about it.
 
-mod common;
-
-use common::{Exact, decades, exact_minors, exact_minors_arrow, exact_omega, exact_pd};
+use crate::common::{
+    self, Exact, decades, exact_minors, exact_minors_arrow, exact_omega, exact_pd,
+};
 use nalgebra::{Matrix3, SymmetricEigen};
 use proptest::prelude::*;
 use tethys_gains::{GainBounds, Gains, OmegaEntries, check, check_positive_definite, rows};

@@ -1,31 +1,16 @@
-//! The command line of the checker, parsed once here so that `cargo xtask gains` and the `tethys`
-//! command line embed the very same [`GainsArgs`].
+//! `tethys gains` (and `cargo xtask gains`, which runs it): the flags of the gain-condition
+//! checker of `tethys-gains`, parsed into its [`CheckInputs`], and the report written as text
+//! or, with `--json`, as the JSON of its `serde` derives.
 //!
-//! Defaults (all printed under "Values used" in the report):
-//!
-//! | flag | default | why |
-//! |---|---|---|
-//! | `--edot-min`, `--edot-max` | 0.01, 1 rad/s | an operating range of `\|ė_i\|` that excludes `ė_i = 0` (NOTES 17); the paper's reference moves at up to 0.65 rad/s |
-//! | `--sigma2`, `--lp` | 1, 9/7 | Table 1 (`l/p` read as 9/7, NOTES 8) |
-//! | `--delta` | 1 | the paper gives no `δ`; 1 is a neutral unit bound `‖D‖ ≤ ‖s‖` |
-//! | `--alpha`, `--beta` | 0.5, 0.5 | where the adaptation (9) switches: `α = α_m = 0.5` and `β = 2κα = 0.5` with `κ = 0.5`. At the adaptation start `α = β = 0` nothing can be definite |
-//! | `--k1`, `--k2` | 15, 0.1 | Table 1 |
-//! | `--margin` | 0.01 | relative margin of the suggested minimal gains |
-//!
-//! `--lambda-m` and `--lambda-M` (both together) replace the operating range and conflict with
-//! `--edot-min`, `--edot-max`, `--sigma2` and `--lp`.
+//! The defaults are [`CheckInputs::default`]'s (documented in `tethys-gains`): Table 1 at the
+//! switching value of the adaptation, `δ = 1`, `|ė| ∈ [0.01, 1]` rad/s. `--lambda-m` and
+//! `--lambda-M` (both together) replace the operating range and conflict with `--edot-min`,
+//! `--edot-max`, `--sigma2` and `--lp`.
 
 use std::io::Write;
 
 use clap::Parser;
-
-use crate::bounds::{GainBounds, Gains, OperatingRange};
-use crate::error::Error;
-use crate::minimal::DEFAULT_MARGIN;
-use crate::report::Report;
-
-/// Default `δ` of Assumption 4.
-pub const DEFAULT_DELTA: f64 = 1.0;
+use tethys_gains::{CheckInputs, Report};
 
 /// Check the Lyapunov gain conditions (10)-(11) of Theorem 1 (CNFT-ASTA) for given gains.
 ///
@@ -36,7 +21,7 @@ pub const DEFAULT_DELTA: f64 = 1.0;
 ///
 /// ```
 /// use clap::Parser;
-/// use tethys_gains::cli::GainsArgs;
+/// use tethys_cli::gains::GainsArgs;
 /// let args = GainsArgs::try_parse_from(["gains", "--lambda-m", "1", "--lambda-M", "1.5",
 ///     "--delta", "0.2", "--alpha", "1", "--beta", "25", "--k1", "1", "--k2", "100", "--json"])?;
 /// let mut out = Vec::new();
@@ -86,7 +71,7 @@ pub struct GainsArgs {
     #[arg(
         long = "edot-min",
         value_name = "RAD_PER_S",
-        default_value_t = 0.01,
+        default_value_t = CheckInputs::default().edot_min,
         allow_negative_numbers = true
     )]
     pub edot_min: f64,
@@ -95,41 +80,43 @@ pub struct GainsArgs {
     #[arg(
         long = "edot-max",
         value_name = "RAD_PER_S",
-        default_value_t = 1.0,
+        default_value_t = CheckInputs::default().edot_max,
         allow_negative_numbers = true
     )]
     pub edot_max: f64,
 
     /// sigma2 of the surface (6), for the operating range (Table 1: 1).
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = CheckInputs::default().sigma2, allow_negative_numbers = true)]
     pub sigma2: f64,
 
     /// l/p of the surface (6), in (1, 2), as a number or a fraction such as 9/7 (Table 1, NOTES 8).
-    #[arg(long, value_name = "L/P", default_value = "9/7", value_parser = parse_ratio, allow_negative_numbers = true)]
+    // The default is written as the fraction for the help text; a test pins it to
+    // `CheckInputs::default().lp`.
+    #[arg(long, value_name = "L/P", default_value = LP_DEFAULT, value_parser = parse_ratio, allow_negative_numbers = true)]
     pub lp: f64,
 
     /// delta > 0 of Assumption 4, ||D|| <= delta ||s|| (the paper gives none).
-    #[arg(long, default_value_t = DEFAULT_DELTA, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = CheckInputs::default().delta, allow_negative_numbers = true)]
     pub delta: f64,
 
     /// alpha >= 0 (default: alpha_m = 0.5, where the adaptation (9) switches).
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = CheckInputs::default().alpha, allow_negative_numbers = true)]
     pub alpha: f64,
 
     /// beta >= 0 (default: 2 kappa alpha_m = 0.5 with kappa = 0.5).
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = CheckInputs::default().beta, allow_negative_numbers = true)]
     pub beta: f64,
 
     /// k1 >= 0 (Table 1: 15).
-    #[arg(long, default_value_t = 15.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = CheckInputs::default().k1, allow_negative_numbers = true)]
     pub k1: f64,
 
     /// k2 >= 0 (Table 1: 0.1).
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = CheckInputs::default().k2, allow_negative_numbers = true)]
     pub k2: f64,
 
     /// Relative margin of the suggested minimal gains above their thresholds.
-    #[arg(long, default_value_t = DEFAULT_MARGIN, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = CheckInputs::default().margin, allow_negative_numbers = true)]
     pub margin: f64,
 
     /// Print the report as JSON instead of text.
@@ -137,41 +124,46 @@ pub struct GainsArgs {
     pub json: bool,
 }
 
+/// `--lp`'s default, Table 1's `l/p` (NOTES 8).
+const LP_DEFAULT: &str = "9/7";
+
 impl GainsArgs {
-    /// The validated inputs: bounds, the operating range they come from (if any), and gains.
-    ///
-    /// # Errors
-    /// [`Error::InvalidParameter`] or [`Error::InvertedRange`] naming the offending input.
-    pub fn inputs(&self) -> Result<(GainBounds, Option<OperatingRange>, Gains), Error> {
-        let gains = Gains::new(self.alpha, self.beta, self.k1, self.k2)?;
-        match (self.lambda_min, self.lambda_max) {
-            (Some(lm), Some(lmax)) => Ok((GainBounds::new(lm, lmax, self.delta)?, None, gains)),
-            _ => {
-                let range =
-                    OperatingRange::new(self.sigma2, self.lp, self.edot_min, self.edot_max)?;
-                Ok((range.bounds(self.delta)?, Some(range), gains))
-            }
+    /// The checker's inputs (clap guarantees that the two lambda flags come together).
+    #[must_use]
+    pub fn inputs(&self) -> CheckInputs {
+        CheckInputs {
+            lambda: self.lambda_min.zip(self.lambda_max),
+            edot_min: self.edot_min,
+            edot_max: self.edot_max,
+            sigma2: self.sigma2,
+            lp: self.lp,
+            delta: self.delta,
+            alpha: self.alpha,
+            beta: self.beta,
+            k1: self.k1,
+            k2: self.k2,
+            margin: self.margin,
         }
     }
 
     /// The report for these arguments.
     ///
     /// # Errors
-    /// As [`inputs`](Self::inputs) and [`Report::new`].
-    pub fn report(&self) -> Result<Report, Error> {
-        let (bounds, range, gains) = self.inputs()?;
-        Report::new(bounds, range, gains, self.margin)
+    /// Bad input, as [`CheckInputs::report`].
+    pub fn report(&self) -> Result<Report, tethys_gains::Error> {
+        self.inputs().report()
     }
 
-    /// Checks the gains and writes the report (text, or JSON with `--json`) to `out`.
+    /// Checks the gains and writes the report (text, or pretty JSON and a newline with `--json`)
+    /// to `out`.
     ///
     /// # Errors
-    /// Bad input ([`Error::InvalidParameter`], [`Error::InvertedRange`], [`Error::NonFinite`]) or
-    /// a failed write. Gains that fail the conditions are not an error.
-    pub fn run(&self, out: &mut dyn Write) -> Result<(), Error> {
+    /// Bad input (as [`CheckInputs::report`]) or a failed write. Gains that fail the
+    /// conditions are not an error.
+    pub fn run(&self, out: &mut dyn Write) -> Result<(), Box<dyn std::error::Error>> {
         let report = self.report()?;
         if self.json {
-            writeln!(out, "{}", report.to_json()?)?;
+            writeln!(out, "{}", serde_json::to_string_pretty(&report)?)?;
         } else {
             write!(out, "{}", report.render_text())?;
         }

@@ -109,9 +109,9 @@ fn chattering_index_ratios() {
             let rev = p.metrics.torque_sign_reversals[j] as f64
                 / b.metrics.torque_sign_reversals[j] as f64;
             assert!(rev < 0.10, "joint {j} vs {}: {rev}", b.name);
-            assert!(b.derived.torque_hf_ratio[j] > 0.5, "{}", b.name);
+            assert!(b.metrics.torque_hf_ratio[j] > 0.5, "{}", b.name);
         }
-        assert!(p.derived.torque_hf_ratio[j] < 0.01);
+        assert!(p.metrics.torque_hf_ratio[j] < 0.01);
     }
 }
 
@@ -121,7 +121,7 @@ fn chattering_index_ratios() {
 fn observer_error_after_two_seconds_is_below_the_stated_bound() {
     let p = result(ControllerKind::CnftAsta);
     let abs = p.metrics.observer_error_rms.unwrap();
-    let rel = p.derived.observer_relative_error.unwrap();
+    let rel = p.metrics.observer_relative_error.unwrap();
     for j in 0..2 {
         assert!(abs[j] < 0.05, "joint {j}: {}", abs[j]);
         assert!(rel[j] < 0.10, "joint {j}: {}", rel[j]);

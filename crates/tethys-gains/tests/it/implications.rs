@@ -6,9 +6,9 @@
 //! and Ψ are evaluated exactly, from the printed formulas, for the sampled f64 inputs, and the
 //! library's f64 verdict must agree with the exact one.
 
-mod common;
-
-use common::{above_one, decades, exact_minors_arrow, exact_omega, exact_pd, exact_psi};
+use crate::common::{
+    self, above_one, decades, exact_minors_arrow, exact_omega, exact_pd, exact_psi,
+};
 use proptest::prelude::*;
 use tethys_gains::{
     GainBounds, Gains, OmegaEntries, PsiEntries, beta_threshold_10, check_positive_definite,

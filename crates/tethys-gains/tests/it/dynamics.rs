@@ -11,9 +11,7 @@
 //! parametric resonance of the linear part (≈ 22.3 rad/s ≈ 2√(P̄ k2)) makes the same system
 //! diverge, although every frozen `P` of the range is certified.
 
-mod common;
-
-use common::{above_one, decades};
+use crate::common::{self, above_one, decades};
 use proptest::prelude::*;
 use tethys_core::Vector;
 use tethys_gains::{
