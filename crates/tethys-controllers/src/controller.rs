@@ -129,14 +129,9 @@ impl<const N: usize> NamedStates<N> {
         for (out, v) in values.iter_mut().zip(self.values()) {
             *out = f(v);
         }
-        NamedStates {
-            names: self.names,
-            values,
-        }
+        self.with_values(values)
     }
-}
 
-impl<const N: usize> NamedStates<N> {
     /// `self`'s names, with `f(self_i, other_i)` for the `i`-th values (paired by position;
     /// `other`'s names are not looked at): the elementwise minimum of two samples' states, say.
     #[must_use]

@@ -9,7 +9,7 @@ use crate::error::PlotError;
 use crate::figure::{Curve, Figure, LegendPosition, Panel};
 use crate::style::{Rgb, controller_color};
 use tethys_core::Vector;
-use tethys_sim::Sample;
+use tethys_sim::{Sample, state_names};
 
 /// A labelled trace: the samples of one run, in order of time.
 #[derive(Clone, Copy, Debug)]
@@ -363,15 +363,13 @@ pub fn gains_figure<const N: usize>(
     let with_gains: Vec<(usize, &Run<'_, N>)> = runs
         .iter()
         .enumerate()
-        .filter(|(_, r)| r.samples.iter().any(|s| !s.telemetry.states.is_empty()))
+        .filter(|(_, r)| !state_names(r.samples).is_empty())
         .collect();
     let mut names: Vec<&'static str> = Vec::new();
     for (_, run) in &with_gains {
-        for s in run.samples {
-            for name in s.telemetry.states.names() {
-                if !names.contains(name) {
-                    names.push(name);
-                }
+        for name in state_names(run.samples) {
+            if !names.contains(name) {
+                names.push(name);
             }
         }
     }

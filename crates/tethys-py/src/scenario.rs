@@ -12,7 +12,7 @@ use tethys_core::Vector;
 use tethys_scenario::{
     RunOptions, RunOutput, Scenario as RustScenario, ScenarioError as RustError,
 };
-use tethys_sim::{Metrics, Sample, StopReason};
+use tethys_sim::{Metrics, Sample, StopReason, state_names};
 
 pyo3::create_exception!(
     tethys,
@@ -379,9 +379,7 @@ impl RunResult {
                 values: flat(&|s| s.dtrue),
             },
         ];
-        let names = samples
-            .first()
-            .map_or(&[][..], |s| s.telemetry.states.names());
+        let names = state_names(samples);
         let states = names
             .iter()
             .map(|name| Series {

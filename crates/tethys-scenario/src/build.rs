@@ -170,7 +170,7 @@ fn check_two_link(p: &TwoLinkParams) -> Result<(), tethys_plant::Error> {
 
 /// The true plant's physics and parameters.
 pub(crate) fn plant(s: &Scenario) -> Result<(PlantModel, TwoLinkParams), ScenarioError> {
-    let p = s.plant.params();
+    let p = s.plant.arm;
     check_two_link(&p).map_err(|e| plant_error("plant", &e))?;
     Ok((s.plant.model, p))
 }
@@ -1069,7 +1069,7 @@ pub(crate) fn unsupported_n(n: usize) -> ScenarioError {
 
 /// The two-link parameters that differ from Table 1 (they must not be set for a URDF plant).
 fn changed_two_link_keys(p: &PlantSpec) -> Option<&'static str> {
-    let d = PlantSpec::default();
+    let (p, d) = (&p.arm, TwoLinkParams::paper());
     let pairs = [
         ("m1", p.m1, d.m1),
         ("m2", p.m2, d.m2),

@@ -294,15 +294,15 @@ pub(crate) fn chain_description(
     let mut file = u.urdf.as_path();
     let mut env = Environment {
         gravity: vec3(u.gravity),
-        rho_fluid: s.plant.rho_fluid,
+        rho_fluid: s.plant.arm.rho_fluid,
         current: vec3(u.current),
     };
     check_finite3("plant.gravity", u.gravity)?;
     check_finite3("plant.current", u.current)?;
-    if !(s.plant.rho_fluid.is_finite() && s.plant.rho_fluid >= 0.0) {
+    if !(s.plant.arm.rho_fluid.is_finite() && s.plant.arm.rho_fluid >= 0.0) {
         return Err(ScenarioError::out_of_range(
             "plant.rho_fluid",
-            s.plant.rho_fluid,
+            s.plant.arm.rho_fluid,
             "the fluid density must be non-negative and finite (0: in air)",
         ));
     }

@@ -22,6 +22,7 @@ use serde::de::{self, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
+use tethys_plant::TwoLinkParams;
 use tethys_plant::urdf::LinkHydroSpec;
 
 /// The default number of sines in band-limited noise (the simulator has no default of its own).
@@ -444,18 +445,21 @@ impl RawPlant {
                     });
                 }
                 check_kind_keys(path, "a plant of model", name, &present, TWO_LINK_KEYS)?;
+                let d = d.arm;
                 Ok(PlantSpec {
                     model,
-                    m1: self.m1.unwrap_or(d.m1),
-                    m2: self.m2.unwrap_or(d.m2),
-                    l1: self.l1.unwrap_or(d.l1),
-                    l2: self.l2.unwrap_or(d.l2),
-                    d1: self.d1.unwrap_or(d.d1),
-                    d2: self.d2.unwrap_or(d.d2),
-                    rho_fluid: self.rho_fluid.unwrap_or(d.rho_fluid),
-                    rho_arm: self.rho_arm.unwrap_or(d.rho_arm),
-                    drag_coeff: self.drag_coeff.unwrap_or(d.drag_coeff),
-                    g: self.g.unwrap_or(d.g),
+                    arm: TwoLinkParams {
+                        m1: self.m1.unwrap_or(d.m1),
+                        m2: self.m2.unwrap_or(d.m2),
+                        l1: self.l1.unwrap_or(d.l1),
+                        l2: self.l2.unwrap_or(d.l2),
+                        d1: self.d1.unwrap_or(d.d1),
+                        d2: self.d2.unwrap_or(d.d2),
+                        rho_fluid: self.rho_fluid.unwrap_or(d.rho_fluid),
+                        rho_arm: self.rho_arm.unwrap_or(d.rho_arm),
+                        drag_coeff: self.drag_coeff.unwrap_or(d.drag_coeff),
+                        g: self.g.unwrap_or(d.g),
+                    },
                     urdf: None,
                 })
             }
@@ -476,7 +480,10 @@ impl RawPlant {
                 )?;
                 Ok(PlantSpec {
                     model,
-                    rho_fluid: self.rho_fluid.unwrap_or(d.rho_fluid),
+                    arm: TwoLinkParams {
+                        rho_fluid: self.rho_fluid.unwrap_or(d.arm.rho_fluid),
+                        ..d.arm
+                    },
                     urdf: Some(UrdfSpec {
                         urdf,
                         root_link: self.root_link,
@@ -488,7 +495,6 @@ impl RawPlant {
                         hydro_file: self.hydro_file,
                         friction: self.friction.unwrap_or(false),
                     }),
-                    ..d
                 })
             }
         }
@@ -498,7 +504,7 @@ impl RawPlant {
         match &p.urdf {
             Some(u) if p.model == PlantModel::Urdf => Self {
                 model: Some(PlantModel::Urdf),
-                rho_fluid: Some(p.rho_fluid),
+                rho_fluid: Some(p.arm.rho_fluid),
                 urdf: Some(absolute(&u.urdf)),
                 root_link: u.root_link.clone(),
                 tip_link: Some(u.tip_link.clone()),
@@ -510,20 +516,23 @@ impl RawPlant {
                 hydro: (!u.hydro.is_empty()).then(|| u.hydro.clone()),
                 ..Self::default()
             },
-            _ => Self {
-                model: Some(p.model),
-                m1: Some(p.m1),
-                m2: Some(p.m2),
-                l1: Some(p.l1),
-                l2: Some(p.l2),
-                d1: Some(p.d1),
-                d2: Some(p.d2),
-                rho_fluid: Some(p.rho_fluid),
-                rho_arm: Some(p.rho_arm),
-                drag_coeff: Some(p.drag_coeff),
-                g: Some(p.g),
-                ..Self::default()
-            },
+            _ => {
+                let a = &p.arm;
+                Self {
+                    model: Some(p.model),
+                    m1: Some(a.m1),
+                    m2: Some(a.m2),
+                    l1: Some(a.l1),
+                    l2: Some(a.l2),
+                    d1: Some(a.d1),
+                    d2: Some(a.d2),
+                    rho_fluid: Some(a.rho_fluid),
+                    rho_arm: Some(a.rho_arm),
+                    drag_coeff: Some(a.drag_coeff),
+                    g: Some(a.g),
+                    ..Self::default()
+                }
+            }
         }
     }
 }

@@ -123,35 +123,17 @@ pub enum PlantModel {
 
 /// The true plant: its physics and the arm parameters (Table 1 by default).
 ///
-/// The two-link parameters (`m1` … `g`) belong to the paper's arm (`underwater`, `rigid`);
-/// a `urdf` plant takes its masses and geometry from the URDF ([`urdf`](Self::urdf)) and shares
-/// only `rho_fluid`.
+/// The two-link parameters ([`arm`](Self::arm), the keys `m1` … `g`) belong to the paper's arm
+/// (`underwater`, `rigid`); a `urdf` plant takes its masses and geometry from the URDF
+/// ([`urdf`](Self::urdf)) and shares only `rho_fluid`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlantSpec {
     /// `underwater` (default), `rigid` or `urdf`.
     pub model: PlantModel,
-    /// Mass of link 1 (point mass at its tip), kg.
-    pub m1: f64,
-    /// Mass of link 2 (point mass at its tip), kg.
-    pub m2: f64,
-    /// Length of link 1, m.
-    pub l1: f64,
-    /// Length of link 2, m.
-    pub l2: f64,
-    /// Diameter of link 1 (drag), m.
-    pub d1: f64,
-    /// Diameter of link 2 (drag), m.
-    pub d2: f64,
-    /// Fluid density ρ_f, kg/m³ (for every model; 0 means in air for a URDF chain). Its default
-    /// is Table 1's for every model, so a URDF arm is in fresh water unless the file says otherwise
-    /// (the chain's own [`Environment::air`] has 0).
-    pub rho_fluid: f64,
-    /// Arm density ρ_m, kg/m³.
-    pub rho_arm: f64,
-    /// Drag coefficient C_D.
-    pub drag_coeff: f64,
-    /// Gravity acceleration, m/s².
-    pub g: f64,
+    /// The two-link arm's parameters, one field a key (documented on [`TwoLinkParams`]). Only
+    /// `rho_fluid` applies to every model: its default is Table 1's, so a URDF arm is in fresh
+    /// water unless the file says otherwise (the chain's own [`Environment::air`] has 0).
+    pub arm: TwoLinkParams,
     /// The chain of a `urdf` plant (`None` for the two-link models).
     pub urdf: Option<UrdfSpec>,
 }
@@ -210,34 +192,8 @@ impl PlantSpec {
     pub fn from_params(model: PlantModel, p: &TwoLinkParams) -> Self {
         Self {
             model,
-            m1: p.m1,
-            m2: p.m2,
-            l1: p.l1,
-            l2: p.l2,
-            d1: p.d1,
-            d2: p.d2,
-            rho_fluid: p.rho_fluid,
-            rho_arm: p.rho_arm,
-            drag_coeff: p.drag_coeff,
-            g: p.g,
+            arm: *p,
             urdf: None,
-        }
-    }
-
-    /// The two-link arm parameters.
-    #[must_use]
-    pub fn params(&self) -> TwoLinkParams {
-        TwoLinkParams {
-            m1: self.m1,
-            m2: self.m2,
-            l1: self.l1,
-            l2: self.l2,
-            d1: self.d1,
-            d2: self.d2,
-            rho_fluid: self.rho_fluid,
-            rho_arm: self.rho_arm,
-            drag_coeff: self.drag_coeff,
-            g: self.g,
         }
     }
 }
@@ -310,7 +266,7 @@ impl NominalSpec {
     /// are meaningless (see the chain built by the runner).
     #[must_use]
     pub fn resolve(&self, plant: &PlantSpec) -> (PlantModel, TwoLinkParams) {
-        let t = plant.params();
+        let t = plant.arm;
         let mass_factor = self.mass_factor.unwrap_or(1.0);
         let drag_factor = self.drag_factor.unwrap_or(1.0);
         let p = TwoLinkParams {

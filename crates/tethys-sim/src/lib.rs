@@ -107,7 +107,7 @@ pub use metrics::{
 };
 pub use recorder::{Discard, EveryKth, Recorder};
 pub use rng::SplitMix64;
-pub use sample::Sample;
+pub use sample::{Sample, state_names};
 pub use sensor::{NoisySensor, PerfectSensor, Sensor};
 pub use sines::{SineSeries, SineTerm};
 pub use trace::{TraceHash, has_shared_reference, trace_header, write_trace_csv};

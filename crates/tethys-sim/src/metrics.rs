@@ -216,6 +216,8 @@ pub struct MetricsAccumulator<const N: usize> {
 #[derive(Clone, Debug, PartialEq)]
 struct Smoothing<const N: usize> {
     half: usize,
+    /// `2·half + 1`, the window's length in samples.
+    width: usize,
     /// The last torques; torque `j` at `j % width` once full.
     ring: Vec<Vector<N>>,
     /// The torques seen.
@@ -234,6 +236,7 @@ impl<const N: usize> Smoothing<N> {
         let width = half.saturating_mul(2).saturating_add(1);
         Self {
             half,
+            width,
             ring: Vec::with_capacity(capacity.min(width)),
             seen: 0,
             window: Vector::zeros(),
@@ -242,12 +245,8 @@ impl<const N: usize> Smoothing<N> {
         }
     }
 
-    fn width(&self) -> usize {
-        self.half.saturating_mul(2).saturating_add(1)
-    }
-
     fn record(&mut self, tau: &Vector<N>) {
-        let width = self.width();
+        let width = self.width;
         let j = self.seen;
         self.seen = self.seen.saturating_add(1);
         if j < width {

@@ -38,3 +38,13 @@ impl<const N: usize> Sample<N> {
         TrackingError::between(&self.state, &self.reference)
     }
 }
+
+/// The names of the controller's named states in a run's `samples`, as the first sample gives
+/// them (a controller reports the same names at every step); none for an empty run. Traces,
+/// plots and the Python package all name a run's states by this.
+#[must_use]
+pub fn state_names<const N: usize>(samples: &[Sample<N>]) -> &'static [&'static str] {
+    samples
+        .first()
+        .map_or(&[][..], |s| s.telemetry.states.names())
+}

@@ -26,9 +26,7 @@ const NOTES_24_STATES: [&str; 2] = ["alpha", "beta"];
 /// The controller's named states other than `alpha` and `beta`, which a trace writes after the
 /// columns of NOTES 24 (none for the paper's controllers), as named in the first sample.
 fn extra_states<const N: usize>(samples: &[Sample<N>]) -> impl Iterator<Item = &'static str> {
-    samples
-        .first()
-        .map_or(&[][..], |s| s.telemetry.states.names())
+    crate::state_names(samples)
         .iter()
         .copied()
         .filter(|name| !NOTES_24_STATES.contains(name))

@@ -197,7 +197,10 @@ impl SweepSpec {
                     .positions
                     .get(i)
                     .map_or_else(String::new, |(l, c)| format!("line {l}, column {c}: "));
-                format!("{at}run {run} sets {path} = {v}: {e}")
+                format!(
+                    "{at}run {run} sets {path} = {}: {e}",
+                    tethys_core::Number(*v)
+                )
             })?;
         }
         Ok(s)

@@ -96,7 +96,7 @@ fn same_two_link(what: &str, a: &TwoLinkParams, b: &TwoLinkParams) {
 fn the_plant_and_the_nominal_model_default_to_table_1() {
     let s = minimal();
     assert_eq!(s.plant.model, PlantModel::Underwater);
-    same_two_link("plant", &s.plant.params(), &TwoLinkParams::paper());
+    same_two_link("plant", &s.plant.arm, &TwoLinkParams::paper());
     let (model, nominal) = s.nominal.resolve(&s.plant);
     assert_eq!(model, PlantModel::Underwater);
     same_two_link("nominal", &nominal, &TwoLinkParams::paper());
@@ -274,7 +274,7 @@ fn a_urdf_plant_defaults_to_the_chains_environment() {
     // The fluid density of a URDF plant defaults to Table 1's, as the two-link arm's.
     same(
         "plant.rho_fluid",
-        s.plant.rho_fluid,
+        s.plant.arm.rho_fluid,
         TwoLinkParams::paper().rho_fluid,
     );
 }

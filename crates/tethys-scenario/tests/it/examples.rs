@@ -19,12 +19,9 @@ fn scenario_paper_is_the_reproduction_scenario_of_notes_22() {
     assert_eq!(s.timing.h(), 0.001);
     assert_eq!(s.initial.q0, JointValues::pair(0.15, 0.15));
     assert_eq!(s.initial.qd0, JointValues::pair(0.0, 0.0));
-    assert_eq!(
-        s.nominal.resolve(&s.plant),
-        (s.plant.model, s.plant.params())
-    );
+    assert_eq!(s.nominal.resolve(&s.plant), (s.plant.model, s.plant.arm));
     assert_eq!(s.plant.model, PlantModel::Underwater);
-    assert_eq!(s.plant.params(), tethys_plant::TwoLinkParams::paper());
+    assert_eq!(s.plant.arm, tethys_plant::TwoLinkParams::paper());
     assert_eq!(s.reference, Signal::Paper);
     assert_eq!(s.disturbance, Signal::Paper);
     assert_eq!(s.sensor, SensorSpec::Perfect);
@@ -82,7 +79,7 @@ fn template_is_the_paper_scenario_shortened_to_5_s() {
 fn mass_mismatch_scales_only_the_nominal_masses() {
     let s = Scenario::from_toml_str(examples::MASS_MISMATCH).unwrap();
     let (_, nominal) = s.nominal.resolve(&s.plant);
-    let truth = s.plant.params();
+    let truth = s.plant.arm;
     assert_eq!(nominal, truth.with_mass_factor(0.8));
     assert_eq!(truth, tethys_plant::TwoLinkParams::paper());
 }

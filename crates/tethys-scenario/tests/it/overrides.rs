@@ -8,9 +8,9 @@ use tethys_scenario::{
 fn overrides_set_the_named_key_and_nothing_else() {
     let paper = Scenario::paper();
     let s = paper.with_override("plant.m1", 4.0).unwrap();
-    assert_eq!(s.plant.m1, 4.0);
+    assert_eq!(s.plant.arm.m1, 4.0);
     let mut expected = paper.clone();
-    expected.plant.m1 = 4.0;
+    expected.plant.arm.m1 = 4.0;
     assert_eq!(s, expected);
 
     let s = paper.with_override("nominal.mass_factor", 0.8).unwrap();
@@ -135,5 +135,5 @@ fn several_overrides_apply_in_order() {
     let s = Scenario::paper()
         .with_overrides([("plant.m1", 4.0), ("plant.m1", 5.0), ("plant.m2", 1.0)])
         .unwrap();
-    assert_eq!((s.plant.m1, s.plant.m2), (5.0, 1.0));
+    assert_eq!((s.plant.arm.m1, s.plant.arm.m2), (5.0, 1.0));
 }

@@ -40,7 +40,7 @@ fn grid_order_is_file_order_with_the_last_key_fastest() {
     assert_eq!(spec.values(2), [2.0, 0.5]);
     assert_eq!(spec.values(5), [3.0, 1.5]);
     let s = spec.scenario(5, &spec.values(5)).unwrap();
-    assert_eq!(s.plant.m1, 3.0);
+    assert_eq!(s.plant.arm.m1, 3.0);
     assert_eq!(s.nominal.mass_factor, Some(1.5));
 }
 
