@@ -167,6 +167,11 @@ struct Kinematics<const N: usize> {
     axes: [Motion; N],
 }
 
+/// Whether a new chain applies its joints' friction: no. A URDF's `<dynamics damping
+/// friction>` values are read, and act only once [`SerialChain::with_friction`] switches them
+/// on (a scenario's `plant.friction`).
+pub const FRICTION_BY_DEFAULT: bool = false;
+
 impl<const N: usize> SerialChain<N> {
     /// A chain of the given links in the given environment.
     ///
@@ -199,7 +204,7 @@ impl<const N: usize> SerialChain<N> {
             data,
             env,
             hydro_on,
-            friction_on: false,
+            friction_on: FRICTION_BY_DEFAULT,
             base_offset,
         };
         chain.check_moves_mass()?;

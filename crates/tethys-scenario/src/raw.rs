@@ -493,7 +493,9 @@ impl RawPlant {
                         current: self.current.unwrap_or_else(UrdfSpec::default_current),
                         hydro: self.hydro.unwrap_or_default(),
                         hydro_file: self.hydro_file,
-                        friction: self.friction.unwrap_or(false),
+                        friction: self
+                            .friction
+                            .unwrap_or(tethys_plant::chain::FRICTION_BY_DEFAULT),
                     }),
                 })
             }

@@ -271,6 +271,11 @@ fn a_urdf_plant_defaults_to_the_chains_environment() {
         same(&format!("plant.current[{i}]"), *c, env.current[i]);
     }
     assert_eq!(u.gravity, UrdfSpec::default_gravity());
+    assert_eq!(
+        u.friction,
+        tethys_plant::chain::FRICTION_BY_DEFAULT,
+        "plant.friction"
+    );
     // The fluid density of a URDF plant defaults to Table 1's, as the two-link arm's.
     same(
         "plant.rho_fluid",
