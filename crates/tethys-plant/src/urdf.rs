@@ -383,11 +383,40 @@ impl HydroDescription {
     }
 }
 
+/// The largest URDF or hydrodynamics file read, in bytes (64 MiB): real robot descriptions are
+/// kilobytes to a few megabytes (meshes live in files of their own), and a larger file is
+/// refused before it is read rather than held in memory.
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
+
 fn read(path: &Path) -> Result<String, Error> {
-    std::fs::read_to_string(path).map_err(|e| Error::Io {
+    let error = |message: String| Error::Io {
         path: path.display().to_string(),
-        message: e.to_string(),
-    })
+        message,
+    };
+    let too_large = |bytes: u64| {
+        error(format!(
+            "the file is {bytes} bytes; a URDF or hydrodynamics file is at most {MAX_FILE_BYTES} \
+             bytes (64 MiB)"
+        ))
+    };
+    if let Ok(meta) = std::fs::metadata(path)
+        && meta.is_file()
+        && meta.len() > MAX_FILE_BYTES
+    {
+        return Err(too_large(meta.len()));
+    }
+    // At most one byte beyond the limit is read, so that a pipe or a device ends too.
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|f| {
+            use std::io::Read as _;
+            f.take(MAX_FILE_BYTES + 1).read_to_string(&mut text)
+        })
+        .map_err(|e| error(e.to_string()))?;
+    if text.len() as u64 > MAX_FILE_BYTES {
+        return Err(too_large(text.len() as u64));
+    }
+    Ok(text)
 }
 
 /// The hydrodynamics of one link in its own frame, validated.

@@ -1619,3 +1619,29 @@ proptest::proptest! {
         let _ = chain.coriolis_matrix(&q, &qd);
     }
 }
+
+/// A URDF or hydrodynamics file beyond `MAX_FILE_BYTES` is refused with its size, without being
+/// read; one at the limit is read (and fails only as XML or TOML).
+#[test]
+fn files_beyond_the_size_limit_are_refused() {
+    let dir = std::env::temp_dir().join(format!("tethys-urdf-size-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("huge.urdf");
+    let f = std::fs::File::create(&file).unwrap();
+    f.set_len(MAX_FILE_BYTES + 1).unwrap(); // sparse: no disk used
+    for e in [
+        Urdf::from_file(&file).unwrap_err(),
+        HydroDescription::from_file(&file).unwrap_err(),
+    ] {
+        let message = e.to_string();
+        assert!(matches!(e, Error::Io { .. }), "{message}");
+        assert!(
+            message.contains(&format!("the file is {} bytes", MAX_FILE_BYTES + 1)),
+            "{message}"
+        );
+    }
+    f.set_len(16).unwrap();
+    let e = Urdf::from_file(&file).unwrap_err();
+    assert!(!matches!(e, Error::Io { .. }), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
