@@ -112,30 +112,15 @@ pub(crate) fn file_safe_names<'a>(names: impl IntoIterator<Item = &'a str>) -> V
 /// `<file>: cannot read the file: …`, or `<file>: the file is … bytes; …`.
 pub(crate) fn read_text(file: &Path) -> Result<String, CliError> {
     let limit = tethys_scenario::MAX_FILE_BYTES;
-    let too_large = |bytes: u64| {
-        CliError::in_file(
+    tethys_core::read_text_at_most(file, limit as u64).map_err(|e| match e {
+        tethys_core::ReadTextError::TooLarge { bytes } => CliError::in_file(
             file,
             format!(
                 "the file is {bytes} bytes; a scenario or sweep file is at most {limit} bytes (1 MiB)"
             ),
-        )
-    };
-    if let Ok(meta) = std::fs::metadata(file)
-        && meta.is_file()
-        && meta.len() > limit as u64
-    {
-        return Err(too_large(meta.len()));
-    }
-    // At most one byte beyond the limit is read, so that a pipe or a device (`/dev/zero`) ends too.
-    let mut text = String::new();
-    std::fs::File::open(file)
-        .and_then(|f| {
-            use std::io::Read as _;
-            f.take(limit as u64 + 1).read_to_string(&mut text)
-        })
-        .map_err(|e| CliError::in_file(file, format!("cannot read the file: {e}")))?;
-    if text.len() > limit {
-        return Err(too_large(text.len() as u64));
-    }
-    Ok(text)
+        ),
+        tethys_core::ReadTextError::Io(e) => {
+            CliError::in_file(file, format!("cannot read the file: {e}"))
+        }
+    })
 }

@@ -37,11 +37,15 @@
 mod error;
 pub mod math;
 mod number;
+#[cfg(feature = "std")]
+mod read;
 mod state;
 
 pub use error::Error;
 pub use math::{normalized_pow, sig, sig_vec, sign, sign_vec};
 pub use number::Number;
+#[cfg(feature = "std")]
+pub use read::{ReadTextError, read_text_at_most};
 pub use state::{JointState, Reference, TrackingError};
 
 /// A statically sized joint-space vector, `SVector<f64, N>`.

@@ -389,34 +389,18 @@ impl HydroDescription {
 pub const MAX_FILE_BYTES: u64 = 64 << 20;
 
 fn read(path: &Path) -> Result<String, Error> {
-    let error = |message: String| Error::Io {
-        path: path.display().to_string(),
-        message,
-    };
-    let too_large = |bytes: u64| {
-        error(format!(
+    let message = match tethys_core::read_text_at_most(path, MAX_FILE_BYTES) {
+        Ok(text) => return Ok(text),
+        Err(tethys_core::ReadTextError::TooLarge { bytes }) => format!(
             "the file is {bytes} bytes; a URDF or hydrodynamics file is at most {MAX_FILE_BYTES} \
              bytes (64 MiB)"
-        ))
+        ),
+        Err(tethys_core::ReadTextError::Io(e)) => e.to_string(),
     };
-    if let Ok(meta) = std::fs::metadata(path)
-        && meta.is_file()
-        && meta.len() > MAX_FILE_BYTES
-    {
-        return Err(too_large(meta.len()));
-    }
-    // At most one byte beyond the limit is read, so that a pipe or a device ends too.
-    let mut text = String::new();
-    std::fs::File::open(path)
-        .and_then(|f| {
-            use std::io::Read as _;
-            f.take(MAX_FILE_BYTES + 1).read_to_string(&mut text)
-        })
-        .map_err(|e| error(e.to_string()))?;
-    if text.len() as u64 > MAX_FILE_BYTES {
-        return Err(too_large(text.len() as u64));
-    }
-    Ok(text)
+    Err(Error::Io {
+        path: path.display().to_string(),
+        message,
+    })
 }
 
 /// The hydrodynamics of one link in its own frame, validated.

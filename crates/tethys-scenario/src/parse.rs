@@ -92,18 +92,17 @@ impl Scenario {
     /// [`from_toml_str`](Self::from_toml_str).
     pub fn from_file(path: impl AsRef<Path>) -> Result<Self, ScenarioError> {
         let path = path.as_ref();
-        // At most one byte beyond the limit is read (a device or a pipe ends too).
-        let mut text = String::new();
-        std::fs::File::open(path)
-            .and_then(|f| {
-                use std::io::Read as _;
-                f.take(crate::MAX_FILE_BYTES as u64 + 1)
-                    .read_to_string(&mut text)
-            })
-            .map_err(|e| ScenarioError::Io {
-                file: path.display().to_string(),
-                message: e.to_string(),
-            })?;
+        let text = tethys_core::read_text_at_most(path, crate::MAX_FILE_BYTES as u64).map_err(
+            |e| match e {
+                tethys_core::ReadTextError::TooLarge { bytes } => ScenarioError::TooLarge {
+                    bytes: usize::try_from(bytes).unwrap_or(usize::MAX),
+                },
+                tethys_core::ReadTextError::Io(e) => ScenarioError::Io {
+                    file: path.display().to_string(),
+                    message: e.to_string(),
+                },
+            },
+        )?;
         let dir = path.parent().unwrap_or_else(|| Path::new(""));
         Self::parse_in(&text, Some(dir))
     }
