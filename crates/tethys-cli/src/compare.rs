@@ -151,17 +151,18 @@ fn compare_n<const N: usize>(
     let mut staging = Staging::replace(out, "compare")?;
 
     let started = std::time::Instant::now();
-    let results: Vec<(RunOutput<N>, f64)> = indices
+    let (runs, run_times): (Vec<RunOutput<N>>, Vec<f64>) = indices
         .par_iter()
         .map(|&i| {
             let t = std::time::Instant::now();
             run_controller_n::<N>(&scenario, i, &RunOptions::default())
                 .map(|r| (r, t.elapsed().as_secs_f64()))
         })
-        .collect::<Result<_, _>>()
-        .map_err(|e| CliError::in_file(file, e))?;
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| CliError::in_file(file, e))?
+        .into_iter()
+        .unzip();
     let wall = started.elapsed().as_secs_f64();
-    let runs: Vec<RunOutput<N>> = results.iter().map(|(r, _)| r.clone()).collect();
 
     let safe = load::file_safe_names(runs.iter().map(|r| r.name.as_str()));
     for (r, name) in runs.iter().zip(&safe) {
@@ -228,7 +229,7 @@ fn compare_n<const N: usize>(
         "command": "compare",
         "scenario": scenario_json(&scenario, file, overrides),
         "timing": report::timing_json(&scenario),
-        "runs": results.iter().map(|(r, t)| report::run_json(r, planned, *t)).collect::<Vec<_>>(),
+        "runs": runs.iter().zip(&run_times).map(|(r, t)| report::run_json(r, planned, *t)).collect::<Vec<_>>(),
         "wall_time_s": wall,
         "figures": drawn.files,
         "resolved_scenario": serde_json::to_value(&scenario).unwrap_or(serde_json::Value::Null),
