@@ -383,9 +383,12 @@ pub(crate) fn parse(
                     ),
                 ));
             };
-            base = base
-                .with_override(&path, v)
-                .map_err(|err| cx.at(&entry.key_span, overrides::describe(&err)))?;
+            // An integer stays exact (a seed beyond 2⁵³, say), as with `--set`.
+            let set = match entry.item.node {
+                Node::Integer(i) => base.with_override_integer(&path, i),
+                _ => base.with_override(&path, v),
+            };
+            base = set.map_err(|err| cx.at(&entry.key_span, overrides::describe(&err)))?;
         }
     }
 

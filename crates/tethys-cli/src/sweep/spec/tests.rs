@@ -179,3 +179,18 @@ fn draw_seeds_are_not_shifted_streams() {
     assert_ne!(a2, b1);
     assert_ne!(a1, b1);
 }
+
+/// `[set]` keeps an integer exact, as `--set` does: a seed beyond 2⁵³ is not rounded.
+#[test]
+fn set_keeps_integers_exact() {
+    let seed: i64 = 9_007_199_254_740_993; // 2⁵³ + 1, not an f64
+    let text = format!(
+        "{INLINE}[scenario.sensor]\nkind = \"noisy\"\nsigma_q = 0.001\nseed = 1\n\
+         [set]\n\"sensor.seed\" = {seed}\n[grid]\n\"timing.t_end\" = [0.1]\n"
+    );
+    let spec = parse_text(&text).unwrap();
+    let tethys_scenario::SensorSpec::Noisy(n) = &spec.base.sensor else {
+        panic!("a noisy sensor");
+    };
+    assert_eq!(n.seed, u64::try_from(seed).unwrap());
+}
