@@ -201,37 +201,43 @@ impl ScenarioError {
         Self::invalid(path, format!("got {}; {rule}", tethys_core::Number(value)))
     }
 
-    /// Sets the position, if the variant carries one and it is not set yet.
-    pub(crate) fn with_position(mut self, pos: Option<(u32, u32)>) -> Self {
-        let Some((l, c)) = pos else { return self };
-        match &mut self {
+    /// The line and column fields of the variants that carry a position.
+    fn position_mut(&mut self) -> Option<(&mut Option<u32>, &mut Option<u32>)> {
+        match self {
             Self::UnknownKey { line, column, .. }
             | Self::UnknownValue { line, column, .. }
             | Self::WrongType { line, column, .. }
             | Self::MissingKey { line, column, .. }
-            | Self::Invalid { line, column, .. }
-                if line.is_none() =>
-            {
-                *line = Some(l);
-                *column = Some(c);
-            }
-            _ => {}
+            | Self::Invalid { line, column, .. } => Some((line, column)),
+            _ => None,
+        }
+    }
+
+    /// Sets the position, if the variant carries one and it is not set yet.
+    pub(crate) fn with_position(mut self, pos: Option<(u32, u32)>) -> Self {
+        if let (Some((line, column)), Some((l, c))) = (self.position_mut(), pos)
+            && line.is_none()
+        {
+            (*line, *column) = (Some(l), Some(c));
         }
         self
     }
 
-    /// Clears the position (for errors found in generated text, where it means nothing).
-    pub(crate) fn without_position(mut self) -> Self {
-        match &mut self {
-            Self::UnknownKey { line, column, .. }
-            | Self::UnknownValue { line, column, .. }
-            | Self::WrongType { line, column, .. }
-            | Self::MissingKey { line, column, .. }
-            | Self::Invalid { line, column, .. } => {
-                *line = None;
-                *column = None;
-            }
-            _ => {}
+    /// The same error at the line and column `pos` of another text (a scenario inlined in a
+    /// sweep file, say), or with no position (`None`, for an error in generated text, where
+    /// the position means nothing). Variants without a position are returned as they are.
+    ///
+    /// ```
+    /// use tethys_scenario::Scenario;
+    /// let e = Scenario::from_toml_str("[timing]\nt_edn = 1.0\n").unwrap_err();
+    /// assert!(e.to_string().contains("line 2"), "{e}");
+    /// assert!(e.clone().relocated(Some((7, 3))).to_string().contains("line 7, column 3"));
+    /// assert!(!e.relocated(None).to_string().contains("line"));
+    /// ```
+    #[must_use]
+    pub fn relocated(mut self, pos: Option<(u32, u32)>) -> Self {
+        if let Some((line, column)) = self.position_mut() {
+            (*line, *column) = pos.unzip();
         }
         self
     }

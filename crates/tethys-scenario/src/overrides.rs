@@ -273,7 +273,7 @@ fn set(tree: &mut Value, path: &KeyPath, value: Value, joints: usize) -> Result<
 /// Relates an error of the overridden scenario to the override. The scenario was valid before,
 /// so an unknown key can only be the one the override added.
 fn relate(e: ScenarioError, path: &str, key_path: &KeyPath) -> ScenarioError {
-    let e = e.without_position();
+    let e = e.relocated(None);
     match e {
         ScenarioError::UnknownKey {
             path: error_path,

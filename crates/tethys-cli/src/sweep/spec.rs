@@ -546,27 +546,10 @@ fn inline_scenario(
             .and_then(|p| KeyPath::parse_any_keys(p).ok())
             .and_then(|p| doc::locate(entries, &p, at_key))
             .map(|span| cx.pos(&span));
-        let e = relocate(e, pos);
+        let e = e.relocated(pos);
         let prefix = if pos.is_some() { "" } else { "in [scenario]: " };
         CliError::in_file(cx.file, format!("{prefix}{e}"))
     })
-}
-
-/// The error with its position replaced by `pos` (a position in the sweep file).
-fn relocate(mut e: ScenarioError, pos: Option<(u32, u32)>) -> ScenarioError {
-    let (l, c) = pos.unzip();
-    match &mut e {
-        ScenarioError::UnknownKey { line, column, .. }
-        | ScenarioError::UnknownValue { line, column, .. }
-        | ScenarioError::WrongType { line, column, .. }
-        | ScenarioError::MissingKey { line, column, .. }
-        | ScenarioError::Invalid { line, column, .. } => {
-            *line = l;
-            *column = c;
-        }
-        _ => {}
-    }
-    e
 }
 
 fn controllers(cx: &Ctx<'_>, base: &Scenario, item: &Item) -> Result<Vec<usize>, CliError> {
