@@ -7,7 +7,7 @@
 
 use std::sync::OnceLock;
 use tethys_repro::golden::GoldenFile;
-use tethys_repro::sweep::{Setting, run_sweep};
+use tethys_repro::sweep::{Sensitivity, Setting, run_sweep, sweep_file};
 use tethys_repro::{
     ClaimId, Experiment, Verdict, judge, reproduction_scenario, run_experiment, workspace_root,
 };
@@ -199,29 +199,71 @@ fn two_runs_are_bitwise_equal() {
 /// The sweep returns its settings in grid order and the same numbers whatever the scheduling.
 #[test]
 fn the_sweep_is_deterministic_and_in_order() {
-    let settings = [
-        Setting {
-            t_end: 10.0,
-            ts: 0.01,
-            q0: 0.1,
-            mass_factor: 1.0,
-        },
-        Setting {
-            t_end: 10.0,
-            ts: 0.01,
-            q0: 0.0,
-            mass_factor: 0.8,
-        },
-    ];
-    let base = reproduction_scenario();
-    let a = run_sweep(&base, &settings, false).unwrap();
-    let b = run_sweep(&base, &settings, false).unwrap();
+    let text = r#"
+scenario = "../paper.toml"
+[grid]
+"timing.t_end" = [10.0]
+"initial.q0" = [0.1, 0.0]
+"timing.ts" = [0.01]
+"nominal.mass_factor" = [1.0, 0.8]
+"#;
+    let file = workspace_root().join("scenarios/sweeps/test.toml");
+    let sweep = Sensitivity::parse(text, &file).unwrap();
+    assert_eq!(sweep.len(), 4);
+    let a = run_sweep(&sweep, false).unwrap();
+    let b = run_sweep(&sweep, false).unwrap();
     assert_eq!(a, b);
-    assert_eq!(a.iter().map(|r| r.setting).collect::<Vec<_>>(), settings);
+    let setting = |q0, mass_factor| Setting {
+        t_end: 10.0,
+        ts: 0.01,
+        q0,
+        mass_factor,
+    };
+    assert_eq!(
+        a.iter().map(|r| r.setting).collect::<Vec<_>>(),
+        [
+            setting(0.1, 1.0),
+            setting(0.1, 0.8),
+            setting(0.0, 1.0),
+            setting(0.0, 0.8)
+        ]
+    );
     // q(0) = 0: nothing to reach.
     assert_eq!(
-        a[1].verdict(ClaimId::FastestReaching),
+        a[2].verdict(ClaimId::FastestReaching),
         Verdict::NotApplicable
+    );
+}
+
+/// The sensitivity sweep file is the grid of NOTES 22 on the reproduction scenario, and a sweep
+/// file that does not vary exactly its four keys is refused.
+#[test]
+fn the_sensitivity_sweep_file_is_the_notes_grid() {
+    let sweep = Sensitivity::read(&sweep_file(&workspace_root())).unwrap();
+    assert_eq!(sweep.len(), 135);
+    assert_eq!(sweep.axis(0), [10.0, 20.0, 30.0]);
+    assert_eq!(sweep.axis(1), [1e-3, 5e-3, 1e-2]);
+    assert_eq!(sweep.axis(2), [0.0, 0.05, 0.1, 0.15, 0.2]);
+    assert_eq!(sweep.axis(3), [0.8, 0.9, 1.0]);
+    // T slowest, the mass factor fastest.
+    assert_eq!(sweep.setting(1).mass_factor, 0.9);
+    assert_eq!(sweep.setting(45).t_end, 20.0);
+    assert_eq!(
+        (0..135)
+            .filter(|r| sweep.setting(*r).is_reproduction())
+            .count(),
+        1
+    );
+    let file = workspace_root().join("scenarios/sweeps/test.toml");
+    let e = Sensitivity::parse(
+        "scenario = \"../paper.toml\"\n[grid]\n\"timing.t_end\" = [10.0]\n",
+        &file,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("exactly timing.t_end, timing.ts, initial.q0, nominal.mass_factor"),
+        "{e}"
     );
 }
 

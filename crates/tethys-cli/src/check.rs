@@ -19,7 +19,12 @@ fn check_file(file: &Path, set: &[overrides::Override]) -> Result<String, CliErr
         let runs = sweep.runs();
         let invalid: Vec<(u64, String)> = (0..runs)
             .into_par_iter()
-            .filter_map(|r| sweep.scenario(r, &sweep.values(r)).err().map(|e| (r, e)))
+            .filter_map(|r| {
+                sweep
+                    .scenario(r, &sweep.values(r))
+                    .err()
+                    .map(|e| (r, e.to_string()))
+            })
             .collect();
         if let Some((_, first)) = invalid.first() {
             let more = match invalid.len() {

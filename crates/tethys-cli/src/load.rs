@@ -64,13 +64,7 @@ pub(crate) fn controller_index(
     })
 }
 
-/// The file stem of `file`, for default output folders (`scenarios/paper.toml` → `paper`).
-pub(crate) fn stem(file: &Path) -> String {
-    file.file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .filter(|s| !s.is_empty())
-        .unwrap_or_else(|| "scenario".to_owned())
-}
+pub(crate) use tethys_scenario::text::file_stem as stem;
 
 /// A file-name-safe form of a controller name: ASCII letters, digits, `-`, `_` and `.` are
 /// kept, anything else becomes `_`.

@@ -23,17 +23,7 @@ pub(crate) struct Override {
     pub(crate) given: String,
 }
 
-/// The paper's symbols for the timing keys: `T` is `t_end` and `Ts` is `ts`.
-const ALIASES: [(&str, &str); 2] = [("timing.T", "timing.t_end"), ("timing.Ts", "timing.ts")];
-
-/// The scenario crate's path for `path` (aliases resolved, spaces trimmed).
-pub(crate) fn canonical_path(path: &str) -> String {
-    let path = path.trim();
-    ALIASES
-        .iter()
-        .find(|(alias, _)| *alias == path)
-        .map_or_else(|| path.to_owned(), |(_, real)| (*real).to_owned())
-}
+pub(crate) use tethys_scenario::canonical_path;
 
 /// Parses a number: a decimal (`0.5`, `2e-3`, `-1`) or a fraction (`9/7`).
 pub(crate) fn parse_number(text: &str) -> Result<f64, String> {

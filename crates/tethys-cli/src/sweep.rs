@@ -7,7 +7,6 @@
 //! (runs and their controllers), and its rows are written in run order, so the output depends
 //! on neither the thread count nor the scheduling.
 
-pub(crate) mod doc;
 pub(crate) mod manifest;
 pub(crate) mod plan;
 pub(crate) mod resume;
@@ -173,7 +172,11 @@ pub(crate) fn check_runs(
 ) -> Result<Vec<(u64, String)>, CliError> {
     let invalid: Vec<(u64, String)> = pool.install(|| {
         runs.par_iter()
-            .filter_map(|&r| spec.scenario(r, &spec.values(r)).err().map(|e| (r, e)))
+            .filter_map(|&r| {
+                spec.scenario(r, &spec.values(r))
+                    .err()
+                    .map(|e| (r, e.to_string()))
+            })
             .collect()
     });
     if let Some((_, first)) = invalid.first() {
@@ -233,7 +236,7 @@ pub(crate) fn run_records(spec: &SweepSpec, run: u64, joints: usize) -> Vec<Vec<
                 let mut r = lead(c);
                 r.push("invalid".to_owned());
                 r.extend(std::iter::repeat_n(String::new(), blank));
-                r.push(message.clone());
+                r.push(message.to_string());
                 r
             })
             .collect(),

@@ -6,7 +6,7 @@ use crate::experiment::{Experiment, run_experiment};
 use crate::figures::write_figures;
 use crate::golden::{GoldenCheck, check_or_bless};
 use crate::report::report_markdown;
-use crate::sweep::{SweepRow, grid, run_sweep};
+use crate::sweep::{Sensitivity, SweepResults, run_sweep, sweep_file};
 use crate::tables;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -39,6 +39,9 @@ pub struct ReproOptions {
     pub docs: bool,
     /// The golden file (default `tests/golden/repro-metrics.json` of the workspace).
     pub golden_path: PathBuf,
+    /// The sensitivity sweep's file (default `scenarios/sweeps/sensitivity.toml` of the
+    /// workspace).
+    pub sweep_path: PathBuf,
     /// The documentation folder (default `docs/` of the workspace).
     pub docs_dir: PathBuf,
     /// Show a progress bar for the sweep (when stderr is a terminal).
@@ -55,6 +58,7 @@ impl ReproOptions {
             bless: false,
             docs: false,
             golden_path: root.join("tests").join("golden").join("repro-metrics.json"),
+            sweep_path: sweep_file(root),
             docs_dir: root.join("docs"),
             progress: true,
         }
@@ -112,7 +116,7 @@ pub struct ReproResults {
     /// The ablation with the mass mismatch.
     pub ablation_mismatch: Experiment,
     /// The sweep, unless `--quick`.
-    pub sweep: Option<Vec<SweepRow>>,
+    pub sweep: Option<SweepResults>,
     /// The gain-condition report for Table 1, as text.
     pub gains_text: String,
     /// Its summary lines.
@@ -219,14 +223,15 @@ pub fn run(options: &ReproOptions) -> Result<ReproResults, ReproError> {
         (None, None)
     } else {
         let t = Instant::now();
-        let rows = run_sweep(&reproduction_scenario(), &grid(), options.progress)?;
+        let sweep = Sensitivity::read(&options.sweep_path)?;
+        let rows = run_sweep(&sweep, options.progress)?;
         let elapsed = t.elapsed();
         write_file(
             &dir.join("sweep.csv"),
             &tables::sweep_csv(&rows),
             &mut files,
         )?;
-        (Some(rows), Some(elapsed))
+        (Some(SweepResults { sweep, rows }), Some(elapsed))
     };
 
     // Gains, golden.

@@ -10,7 +10,6 @@ use crate::experiment::{ControllerResult, Experiment};
 use crate::golden::{GoldenCheck, RELATIVE_TOLERANCE};
 use crate::paper;
 use crate::pipeline::{MISMATCH_MASS_FACTOR, ReproResults};
-use crate::sweep::grid;
 use crate::tables;
 use std::fmt::Write as _;
 use tethys_scenario::ControllerKind;
@@ -34,7 +33,7 @@ pub fn report_markdown(r: &ReproResults) -> String {
             || " (sweep skipped: `--quick`)".to_owned(),
             |t| format!(
                 ", of which the sweep of {} settings × 4 controllers took {:.2} s",
-                grid().len(),
+                r.sweep.as_ref().map_or(0, |s| s.rows.len()),
                 t.as_secs_f64()
             )
         )
@@ -150,8 +149,8 @@ fn summary(s: &mut String, r: &ReproResults) {
         };
         let sweep = r.sweep.as_ref().map_or_else(
             || "skipped".to_owned(),
-            |rows| {
-                let t = crate::sweep::Tally::of(id, rows);
+            |sweep| {
+                let t = crate::sweep::Tally::of(id, &sweep.rows);
                 format!(
                     "{} / {} / {} / {} of {}",
                     t.holds,
@@ -370,19 +369,27 @@ fn ratios(from: &ControllerResult, to: &ControllerResult, link: usize) -> (f64, 
 
 fn sweep(s: &mut String, r: &ReproResults) {
     let _ = writeln!(s, "\n## Sensitivity sweep over the unstated settings\n");
-    let Some(rows) = &r.sweep else {
+    let Some(results) = &r.sweep else {
         let _ = writeln!(s, "Skipped (`--quick`).");
         return;
     };
+    let axis = |i: usize| {
+        let values: Vec<String> = results.sweep.axis(i).iter().map(f64::to_string).collect();
+        format!("{{{}}}", values.join(", "))
+    };
     let _ = writeln!(
         s,
-        "{} settings: T ∈ {{10, 20, 30}} s × Ts ∈ {{1e-3, 5e-3, 1e-2}} s (h = Ts/10) × q1(0) = q2(0) ∈ {{0, 0.05, 0.1, 0.15, 0.2}} rad × \
-         nominal masses × {{0.8, 0.9, 1.0}}; everything else as in the reproduction scenario. Each setting runs the four \
+        "{} settings of `scenarios/sweeps/sensitivity.toml`: T ∈ {} s × Ts ∈ {} s (h = Ts/10) × q1(0) = q2(0) ∈ {} rad × \
+         nominal masses × {}; everything else as in the reproduction scenario. Each setting runs the four \
          controllers and judges every claim. `sweep.csv` has every setting's verdicts and metrics. The fastest-reaching claim \
          is not applicable when q(0) = 0 (nothing to reach).\n",
-        rows.len()
+        results.rows.len(),
+        axis(0),
+        axis(1),
+        axis(2),
+        axis(3)
     );
-    s.push_str(&tables::sweep_markdown(rows));
+    s.push_str(&tables::sweep_markdown(results));
 }
 
 fn golden(s: &mut String, r: &ReproResults) {

@@ -1,6 +1,8 @@
 //! The sensitivity sweep over the settings the paper does not state (NOTES 22): the horizon T,
 //! the sample period Ts, the initial position q(0) (both joints) and the nominal masses as a
-//! factor of the true ones. Each setting runs all four controllers and judges every claim.
+//! factor of the true ones. The grid is the sweep file `scenarios/sweeps/sensitivity.toml`,
+//! planned by the same engine as `tethys sweep` ([`tethys_scenario::sweep`]); each setting runs
+//! all four controllers and judges every claim.
 //!
 //! Settings run in parallel (rayon); results come back in grid order, so the sweep's output does
 //! not depend on the number of threads.
@@ -11,16 +13,26 @@ use crate::experiment::{Experiment, run_experiment};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::io::IsTerminal as _;
-use tethys_scenario::Scenario;
+use std::path::{Path, PathBuf};
+use tethys_scenario::ScenarioError;
+use tethys_scenario::sweep::SweepSpec;
 
-/// Horizons T, s.
-pub const HORIZONS: [f64; 3] = [10.0, 20.0, 30.0];
-/// Sample periods Ts, s (h = Ts/10).
-pub const SAMPLE_PERIODS: [f64; 3] = [1e-3, 5e-3, 1e-2];
-/// Initial positions q1(0) = q2(0), rad.
-pub const INITIAL_POSITIONS: [f64; 5] = [0.0, 0.05, 0.1, 0.15, 0.2];
-/// Nominal masses as a factor of the true ones.
-pub const MASS_FACTORS: [f64; 3] = [0.8, 0.9, 1.0];
+/// The swept keys, in the order of [`Setting`]'s fields: T, Ts, q(0) (one number for both
+/// joints) and the nominal-mass factor.
+pub const KEYS: [&str; 4] = [
+    "timing.t_end",
+    "timing.ts",
+    "initial.q0",
+    "nominal.mass_factor",
+];
+
+/// The sweep file of the workspace rooted at `root`.
+#[must_use]
+pub fn sweep_file(root: &Path) -> PathBuf {
+    root.join("scenarios")
+        .join("sweeps")
+        .join("sensitivity.toml")
+}
 
 /// One setting of the sweep.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,21 +48,6 @@ pub struct Setting {
 }
 
 impl Setting {
-    /// The scenario `base` with this setting applied (validated like a file).
-    ///
-    /// # Errors
-    ///
-    /// [`ReproError::Scenario`] if an override is rejected.
-    pub fn apply(&self, base: &Scenario) -> Result<Scenario, ReproError> {
-        Ok(base.with_overrides([
-            ("timing.t_end", self.t_end),
-            ("timing.ts", self.ts),
-            ("initial.q0[0]", self.q0),
-            ("initial.q0[1]", self.q0),
-            ("nominal.mass_factor", self.mass_factor),
-        ])?)
-    }
-
     /// `true` for the reproduction scenario's own setting (NOTES 22).
     #[must_use]
     pub fn is_reproduction(&self) -> bool {
@@ -58,25 +55,93 @@ impl Setting {
     }
 }
 
-/// The full grid, 3 × 3 × 5 × 3 = 135 settings, T slowest and the mass factor fastest.
-#[must_use]
-pub fn grid() -> Vec<Setting> {
-    let mut out = Vec::with_capacity(135);
-    for t_end in HORIZONS {
-        for ts in SAMPLE_PERIODS {
-            for q0 in INITIAL_POSITIONS {
-                for mass_factor in MASS_FACTORS {
-                    out.push(Setting {
-                        t_end,
-                        ts,
-                        q0,
-                        mass_factor,
-                    });
-                }
+/// The sensitivity sweep: a sweep file whose grid is exactly the four [`KEYS`].
+#[derive(Clone, Debug)]
+pub struct Sensitivity {
+    spec: SweepSpec,
+    /// Where each of [`KEYS`] is among the sweep's parameters.
+    columns: [usize; 4],
+}
+
+impl Sensitivity {
+    /// Reads the sweep file `file`.
+    ///
+    /// # Errors
+    ///
+    /// [`ReproError::Scenario`] if the file cannot be read or checked, or if its grid is not
+    /// the four [`KEYS`] (in any order) without Monte Carlo draws.
+    pub fn read(file: &Path) -> Result<Self, ReproError> {
+        Self::new(tethys_scenario::sweep::read(file)?, file)
+    }
+
+    /// [`read`](Self::read) of a sweep file's text (`file` anchors its scenario path).
+    ///
+    /// # Errors
+    ///
+    /// As [`read`](Self::read).
+    pub fn parse(text: &str, file: &Path) -> Result<Self, ReproError> {
+        Self::new(tethys_scenario::sweep::parse(text, file)?, file)
+    }
+
+    fn new(spec: SweepSpec, file: &Path) -> Result<Self, ReproError> {
+        let parameters = spec.parameters();
+        let column = |key: &str| parameters.iter().position(|p| *p == key);
+        let columns = [
+            column(KEYS[0]),
+            column(KEYS[1]),
+            column(KEYS[2]),
+            column(KEYS[3]),
+        ];
+        match columns {
+            [Some(a), Some(b), Some(c), Some(d)] if spec.random.is_empty() && parameters.len() == 4 => {
+                Ok(Self { spec, columns: [a, b, c, d] })
             }
+            _ => Err(ScenarioError::Sweep {
+                file: file.display().to_string(),
+                message: format!(
+                    "the sensitivity sweep has a [grid] of exactly {} and no [monte_carlo] (it has: {})",
+                    KEYS.join(", "),
+                    parameters.join(", ")
+                ),
+            }
+            .into()),
         }
     }
-    out
+
+    /// The number of settings.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        usize::try_from(self.spec.runs()).unwrap_or(usize::MAX)
+    }
+
+    /// `true` if the grid has no setting (never, for a checked sweep file).
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The values of key `KEYS[i]`, in the file's order.
+    #[must_use]
+    pub fn axis(&self, i: usize) -> &[f64] {
+        let column = self.columns.get(i).copied().unwrap_or(usize::MAX);
+        self.spec
+            .grid
+            .get(column)
+            .map_or(&[], |a| a.values.as_slice())
+    }
+
+    /// The setting of run `run`.
+    #[must_use]
+    pub fn setting(&self, run: u64) -> Setting {
+        let values = self.spec.values(run);
+        let at = |i: usize| values.get(self.columns[i]).copied().unwrap_or(f64::NAN);
+        Setting {
+            t_end: at(0),
+            ts: at(1),
+            q0: at(2),
+            mass_factor: at(3),
+        }
+    }
 }
 
 /// One setting's outcome.
@@ -101,19 +166,15 @@ impl SweepRow {
     }
 }
 
-/// Runs every setting of `settings` on `base`, in parallel, with a progress bar on stderr when
-/// it is a terminal and `progress` is set.
+/// Runs every setting of `sweep`, in parallel, with a progress bar on stderr when it is a
+/// terminal and `progress` is set.
 ///
 /// # Errors
 ///
 /// The first setting's error, in grid order.
-pub fn run_sweep(
-    base: &Scenario,
-    settings: &[Setting],
-    progress: bool,
-) -> Result<Vec<SweepRow>, ReproError> {
+pub fn run_sweep(sweep: &Sensitivity, progress: bool) -> Result<Vec<SweepRow>, ReproError> {
     let bar = if progress && std::io::stderr().is_terminal() {
-        let bar = ProgressBar::new(settings.len() as u64);
+        let bar = ProgressBar::new(sweep.spec.runs());
         if let Ok(style) = ProgressStyle::with_template(
             "sweep [{bar:40}] {pos}/{len} settings × 4 controllers ({elapsed}, eta {eta})",
         ) {
@@ -123,15 +184,15 @@ pub fn run_sweep(
     } else {
         ProgressBar::hidden()
     };
-    let rows = settings
-        .par_iter()
-        .map(|setting| {
-            let scenario = setting.apply(base)?;
+    let rows = (0..sweep.spec.runs())
+        .into_par_iter()
+        .map(|run| {
+            let scenario = sweep.spec.scenario(run, &sweep.spec.values(run))?;
             let (experiment, _) = run_experiment(&scenario, false)?;
             let claims = judge(&experiment);
             bar.inc(1);
             Ok(SweepRow {
-                setting: *setting,
+                setting: sweep.setting(run),
                 experiment,
                 claims,
             })
@@ -139,6 +200,15 @@ pub fn run_sweep(
         .collect::<Result<Vec<_>, ReproError>>();
     bar.finish_and_clear();
     rows
+}
+
+/// The sweep's settings and their outcomes, in grid order.
+#[derive(Clone, Debug)]
+pub struct SweepResults {
+    /// The sweep.
+    pub sweep: Sensitivity,
+    /// One row per setting.
+    pub rows: Vec<SweepRow>,
 }
 
 /// How often a claim got each verdict over a set of rows.

@@ -4,7 +4,7 @@
 use crate::claims::{ClaimId, ClaimResult, g};
 use crate::experiment::{ControllerResult, Experiment};
 use crate::paper::{self, ECI_PERCENT};
-use crate::sweep::{HORIZONS, INITIAL_POSITIONS, MASS_FACTORS, SAMPLE_PERIODS, SweepRow, Tally};
+use crate::sweep::{SweepResults, SweepRow, Tally};
 use std::fmt::Write as _;
 use tethys_scenario::ControllerKind;
 
@@ -282,7 +282,8 @@ pub fn claims_markdown(claims: &[ClaimResult]) -> String {
 /// The sweep's tallies: per claim, how many settings give each verdict, overall and per value
 /// of each swept setting (counting `holds`).
 #[must_use]
-pub fn sweep_markdown(rows: &[SweepRow]) -> String {
+pub fn sweep_markdown(results: &SweepResults) -> String {
+    let rows = &results.rows;
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -315,10 +316,12 @@ pub fn sweep_markdown(rows: &[SweepRow]) -> String {
     // Holds counts per value of each swept setting.
     type Key = fn(&SweepRow) -> f64;
     let groups: [(&str, &[f64], Key); 4] = [
-        ("T (s)", &HORIZONS, |r| r.setting.t_end),
-        ("Ts (s)", &SAMPLE_PERIODS, |r| r.setting.ts),
-        ("q(0) (rad)", &INITIAL_POSITIONS, |r| r.setting.q0),
-        ("mass factor", &MASS_FACTORS, |r| r.setting.mass_factor),
+        ("T (s)", results.sweep.axis(0), |r| r.setting.t_end),
+        ("Ts (s)", results.sweep.axis(1), |r| r.setting.ts),
+        ("q(0) (rad)", results.sweep.axis(2), |r| r.setting.q0),
+        ("mass factor", results.sweep.axis(3), |r| {
+            r.setting.mass_factor
+        }),
     ];
     for (name, values, key) in groups {
         let _ = write!(s, "| holds, by {name} |");

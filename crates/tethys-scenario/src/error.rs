@@ -145,6 +145,32 @@ pub enum ScenarioError {
         /// The length of the text, bytes.
         bytes: usize,
     },
+    /// A sweep file that cannot be read or checked ([`sweep`](crate::sweep)); the message
+    /// gives the line and column where known.
+    #[error("{file}: {message}")]
+    Sweep {
+        /// The sweep file (or the scenario file it names, when that one is at fault).
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A run of a sweep whose swept value makes an invalid scenario
+    /// ([`SweepSpec::scenario`](crate::sweep::SweepSpec::scenario)).
+    #[error("{}run {run} sets {path} = {}: {message}", at(*.line, *.column), tethys_core::Number(*.value))]
+    InvalidRun {
+        /// The run, from 0.
+        run: u64,
+        /// The swept key.
+        path: String,
+        /// Its value in this run.
+        value: f64,
+        /// Line of the key in the sweep file, from 1, when known.
+        line: Option<u32>,
+        /// Column of the key in the sweep file, from 1, when known.
+        column: Option<u32>,
+        /// Why the scenario rejects the value.
+        message: String,
+    },
 }
 
 impl ScenarioError {

@@ -124,9 +124,11 @@ mod path;
 mod raw;
 mod run;
 mod schema;
+pub mod sweep;
 pub mod text;
 
 pub use error::ScenarioError;
+pub use overrides::canonical_path;
 pub use path::{KeyPath, Segment};
 
 /// The longest scenario text the parser reads, bytes (1 MiB; the example scenarios are under

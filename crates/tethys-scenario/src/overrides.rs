@@ -12,6 +12,25 @@ use toml::Value;
 /// Largest integer that an `f64` holds exactly.
 const MAX_EXACT_INTEGER: f64 = 9_007_199_254_740_992.0;
 
+/// The paper's symbols for the timing keys: `T` is `t_end` and `Ts` is `ts`.
+const ALIASES: [(&str, &str); 2] = [("timing.T", "timing.t_end"), ("timing.Ts", "timing.ts")];
+
+/// The override path for `path` as sweep files and `--set` write it: spaces trimmed, and the
+/// paper's symbols `timing.T` and `timing.Ts` read as `timing.t_end` and `timing.ts`.
+///
+/// ```
+/// assert_eq!(tethys_scenario::canonical_path(" timing.Ts "), "timing.ts");
+/// assert_eq!(tethys_scenario::canonical_path("plant.m1"), "plant.m1");
+/// ```
+#[must_use]
+pub fn canonical_path(path: &str) -> String {
+    let path = path.trim();
+    ALIASES
+        .iter()
+        .find(|(alias, _)| *alias == path)
+        .map_or_else(|| path.to_owned(), |(_, real)| (*real).to_owned())
+}
+
 impl Scenario {
     /// A copy of the scenario with the numeric key at `path` set to `value`.
     ///

@@ -95,5 +95,20 @@ fn edit_distance(a: &str, b: &str) -> usize {
     d[a.len() * width + b.len()]
 }
 
+/// The file name without its extension, the default name of a scenario or sweep (`"scenario"`
+/// if it has none).
+///
+/// ```
+/// use std::path::Path;
+/// assert_eq!(tethys_scenario::text::file_stem(Path::new("dir/sweep-mass.toml")), "sweep-mass");
+/// ```
+#[must_use]
+pub fn file_stem(file: &std::path::Path) -> String {
+    file.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| "scenario".to_owned())
+}
+
 #[cfg(test)]
 mod tests;

@@ -2,9 +2,9 @@
 //! file order) of its spanned parser, walked together, so that sweep-file errors can say
 //! `line L, column C` and parameters keep the order in which the file lists them.
 
+use crate::text::line_and_column;
+use crate::{KeyPath, Segment};
 use core::ops::Range;
-use tethys_scenario::text::line_and_column;
-use tethys_scenario::{KeyPath, Segment};
 use toml::de::{DeTable, DeValue};
 use toml::{Spanned, Value};
 

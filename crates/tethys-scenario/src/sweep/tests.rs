@@ -18,13 +18,13 @@ kind = "nftsm"
 kind = "cnft-asta"
 "#;
 
-fn parse_text(text: &str) -> Result<SweepSpec, CliError> {
-    parse(text, Path::new("s.toml"), &[], None)
+fn parse_text(text: &str) -> Result<SweepSpec, ScenarioError> {
+    parse(text, Path::new("s.toml"))
 }
 
 #[track_caller]
 fn error(text: &str) -> String {
-    parse_text(text).unwrap_err().message
+    parse_text(text).unwrap_err().to_string()
 }
 
 #[test]
@@ -63,7 +63,7 @@ fn monte_carlo_draws_depend_only_on_seed_and_draw_index() {
     }
     assert_ne!(spec.values(0), spec.values(1));
     // Another seed, other draws; the same seed, the same draws.
-    let other = parse(&text, Path::new("s.toml"), &[], Some(8)).unwrap();
+    let other = parse_text(&text.replace("seed = 7", "seed = 8")).unwrap();
     assert_ne!(other.values(0), spec.values(0));
     assert_eq!(parse_text(&text).unwrap().values(4), spec.values(4));
 }
@@ -158,7 +158,7 @@ fn inline_scenario_errors_point_into_the_sweep_file() {
 #[test]
 fn a_scenario_file_is_read_relative_to_the_sweep_file() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/sweeps");
-    let spec = read(&dir.join("sweep-mass.toml"), &[], None).unwrap();
+    let spec = read(&dir.join("sweep-mass.toml")).unwrap();
     assert_eq!(spec.name, "sweep-mass");
     assert_eq!(spec.runs(), 20);
     assert_eq!(spec.controller_names(), ["nftsm", "cnft-asta"]);
@@ -166,7 +166,7 @@ fn a_scenario_file_is_read_relative_to_the_sweep_file() {
     assert!(is_sweep(
         &std::fs::read_to_string(dir.join("sweep-mass.toml")).unwrap()
     ));
-    assert!(!is_sweep(tethys_scenario::examples::PAPER));
+    assert!(!is_sweep(crate::examples::PAPER));
 }
 
 #[test]
@@ -189,7 +189,7 @@ fn set_keeps_integers_exact() {
          [set]\n\"sensor.seed\" = {seed}\n[grid]\n\"timing.t_end\" = [0.1]\n"
     );
     let spec = parse_text(&text).unwrap();
-    let tethys_scenario::SensorSpec::Noisy(n) = &spec.base.sensor else {
+    let crate::SensorSpec::Noisy(n) = &spec.base.sensor else {
         panic!("a noisy sensor");
     };
     assert_eq!(n.seed, u64::try_from(seed).unwrap());
