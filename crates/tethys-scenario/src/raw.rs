@@ -6,6 +6,9 @@
 //! `[sensor]`, `[observer]`) are read as one flat table holding the keys of every kind, and then
 //! checked against the keys of the kind given. This keeps serde's own error positions exact (no
 //! buffering of internally tagged enums) and lets us say "`k1` is not a parameter of `smc`".
+//!
+//! Writing goes through the TOML serializer only (`to_toml_string`, and the value tree of
+//! overrides), which leaves out a field that is `None`: no field needs `skip_serializing_if`.
 
 use crate::error::ScenarioError;
 use crate::path::KeyPath;
@@ -157,31 +160,18 @@ impl<'de> Deserialize<'de> for RawTorque {
 #[derive(Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawScenario {
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) name: Option<String>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) description: Option<String>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) plant: Option<RawPlant>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) nominal: Option<NominalSpec>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) observer: Option<RawObserver>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) reference: Option<RawSignal>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) disturbance: Option<RawSignal>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) timing: Option<RawTiming>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) initial: Option<InitialSpec>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) limits: Option<RawLimits>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) sensor: Option<RawSensor>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) metrics: Option<MetricsSpec>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) controllers: Option<Vec<RawController>>,
 }
 
@@ -198,17 +188,11 @@ macro_rules! present_keys {
 #[derive(Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawObserver {
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) kind: Option<ObserverKind>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) zeta1: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) zeta2: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) zeta3: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) zeta4: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) output: Option<tethys_observers::DisturbanceOutput>,
 }
 
@@ -224,35 +208,20 @@ pub(crate) enum ObserverKind {
 #[derive(Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawSignal {
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) kind: Option<SignalKind>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) value: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) initial: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) target: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) time: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) offset: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) amplitude: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) omega: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) phase: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) rms: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) omega_cutoff: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) components: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) seed: Option<u64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) terms: Option<Vec<RawSineTerm>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) joints: Option<Vec<RawSignal>>,
 }
 
@@ -301,11 +270,8 @@ impl SignalKind {
 #[derive(Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawSineTerm {
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) amplitude: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) omega: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) phase: Option<JointValues>,
 }
 
@@ -313,13 +279,9 @@ pub(crate) struct RawSineTerm {
 #[derive(Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawTiming {
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) t_end: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) ts: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) substeps: Option<u64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) h: Option<f64>,
 }
 
@@ -331,7 +293,6 @@ pub(crate) const MAX_SUBSTEPS: u32 = 1_000_000;
 #[derive(Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawLimits {
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) torque: Option<RawTorque>,
 }
 
@@ -339,45 +300,25 @@ pub(crate) struct RawLimits {
 #[derive(Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawPlant {
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) model: Option<PlantModel>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) m1: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) m2: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) l1: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) l2: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) d1: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) d2: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) rho_fluid: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) rho_arm: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) drag_coeff: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) g: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) urdf: Option<PathBuf>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) root_link: Option<String>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) tip_link: Option<String>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) locked_joints: Option<BTreeMap<String, f64>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) gravity: Option<[f64; 3]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) current: Option<[f64; 3]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) friction: Option<bool>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) hydro_file: Option<PathBuf>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) hydro: Option<Vec<LinkHydroSpec>>,
 }
 
@@ -553,13 +494,9 @@ pub(crate) fn absolute(path: &std::path::Path) -> PathBuf {
 #[derive(Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawSensor {
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) kind: Option<SensorKind>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) sigma_q: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) sigma_qd: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) seed: Option<u64>,
 }
 
@@ -575,45 +512,25 @@ pub(crate) enum SensorKind {
 #[derive(Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawController {
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) kind: Option<ControllerKind>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) name: Option<String>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) compensate: Option<bool>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) torque_limit: Option<RawTorque>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) k: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) gamma: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) eta: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) k1: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) k2: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) omega1: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) phi1: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) alpha_m: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) r0: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) rho0: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) kappa: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) alpha0: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) beta0: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) adaptation: Option<tethys_controllers::Adaptation>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) beta_placement: Option<tethys_controllers::BetaPlacement>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) surface: Option<RawSurface>,
 }
 
@@ -640,23 +557,14 @@ impl SurfaceKind {
 #[derive(Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawSurface {
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) kind: Option<SurfaceKind>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) sigma0: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) sigma: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) sigma1: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) sigma2: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) phi: Option<JointValues>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) lp: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) l: Option<u32>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) p: Option<u32>,
 }
 

@@ -212,49 +212,33 @@ impl PlantSpec {
 #[allow(missing_docs)] // the parameter fields mirror `PlantSpec`, documented there
 pub struct NominalSpec {
     /// The nominal physics; default: the plant's.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub model: Option<PlantModel>,
     /// Multiplies both true masses (`m1`, `m2`), for example 0.8 for a 20 % underestimate; for
     /// a URDF plant, every link's mass and inertia.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub mass_factor: Option<f64>,
     /// Multiplies the true drag coefficient (for a URDF plant, every cylinder's).
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub drag_factor: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub m1: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub m2: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub l1: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub l2: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub d1: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub d2: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub rho_fluid: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub rho_arm: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub drag_coeff: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub g: Option<f64>,
     /// URDF plants: another URDF file for the nominal model (same root, tip, locks and
     /// hydrodynamics as the plant).
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub urdf: Option<PathBuf>,
     /// URDF plants: factors on single links' mass and inertia, by URDF link name, applied
     /// before fixed joints are merged (on top of `mass_factor`).
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub link_mass_factor: BTreeMap<String, f64>,
     /// URDF plants: the gravity the controllers believe in (default: the plant's), m/s².
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub gravity: Option<[f64; 3]>,
     /// URDF plants: the current the controllers believe in (default: the plant's); `[0, 0, 0]`
     /// makes them unaware of it, m/s.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub current: Option<[f64; 3]>,
 }
 
