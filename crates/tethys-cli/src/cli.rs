@@ -544,14 +544,7 @@ pub(crate) fn parse_shard_arg(text: &str) -> Result<ShardArg, String> {
     }
 }
 
-/// Shard `index` of `count`, 0-based.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Shard {
-    /// I, from 0.
-    pub(crate) index: u64,
-    /// N ≥ 1.
-    pub(crate) count: u64,
-}
+pub(crate) use tethys_scenario::sweep::Shard;
 
 /// Parses `I/N` with 0 ≤ I < N.
 pub(crate) fn parse_shard(text: &str) -> Result<Shard, String> {

@@ -140,16 +140,6 @@ pub(crate) fn default_out(spec: &SweepSpec) -> PathBuf {
     PathBuf::from("tethys-out").join(load::file_safe(&spec.name))
 }
 
-/// The runs of `shard` among `total` runs (all of them without a shard).
-pub(crate) fn shard_runs(total: u64, shard: Option<Shard>) -> Vec<u64> {
-    match shard {
-        None => (0..total).collect(),
-        Some(s) => (s.index..total)
-            .step_by(usize::try_from(s.count).unwrap_or(usize::MAX))
-            .collect(),
-    }
-}
-
 /// A pool of `threads` worker threads (one per core without).
 pub(crate) fn thread_pool(threads: Option<u16>) -> Result<rayon::ThreadPool, CliError> {
     let mut b = rayon::ThreadPoolBuilder::new();
@@ -300,7 +290,7 @@ pub(crate) fn run(args: &SweepArgs, ui: Ui) -> Result<(), CliError> {
     let shard = args.shard.map(ShardArg::resolve).transpose()?;
     let (spec, joints) = read_spec(file, &args.options)?;
     let total = spec.runs();
-    let runs = shard_runs(total, shard);
+    let runs = spec.runs_of(shard);
     let out = args.out.clone().unwrap_or_else(|| default_out(&spec));
     let identity = Identity::of(&spec, file, &args.options.set.set);
     let mut staging = Staging::create(&out)?;
@@ -788,7 +778,7 @@ fn check_shards(files: &[ShardFile]) -> Result<(), CliError> {
                 ),
             ));
         }
-        if let Some((run, _)) = f.records.iter().find(|(r, _)| r % count != s.index) {
+        if let Some((run, _)) = f.records.iter().find(|(r, _)| !s.contains(*r)) {
             return Err(CliError::in_file(
                 &f.path,
                 format!(

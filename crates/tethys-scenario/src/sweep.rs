@@ -171,6 +171,37 @@ pub struct SweepSpec {
     positions: Vec<(u32, u32)>,
 }
 
+/// Shard `index` of `count` of a sweep's runs, 0-based: the runs `r` with `r mod count = index`.
+/// Interleaving spreads every part of the grid over all shards, so shards take about as long.
+///
+/// ```
+/// use tethys_scenario::sweep::Shard;
+/// let s = Shard { index: 1, count: 4 };
+/// assert_eq!(s.runs(10).collect::<Vec<_>>(), [1, 5, 9]);
+/// assert!(s.contains(5) && !s.contains(6));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    /// I, from 0 to N − 1.
+    pub index: u64,
+    /// N ≥ 1.
+    pub count: u64,
+}
+
+impl Shard {
+    /// `true` if run `run` belongs to this shard.
+    #[must_use]
+    pub fn contains(&self, run: u64) -> bool {
+        self.count > 0 && run % self.count == self.index
+    }
+
+    /// This shard's runs among `total`, in order.
+    pub fn runs(&self, total: u64) -> impl Iterator<Item = u64> {
+        let step = usize::try_from(self.count.max(1)).unwrap_or(usize::MAX);
+        (self.index..total).step_by(step)
+    }
+}
+
 /// The seed of the draws of Monte Carlo index `draw`: a SplitMix64 hash of `(seed, draw)`.
 pub fn draw_seed(seed: u64, draw: u64) -> u64 {
     SplitMix64::new(seed ^ SplitMix64::new(draw).next_u64()).next_u64()
@@ -234,6 +265,15 @@ impl SweepSpec {
             })?;
         }
         Ok(s)
+    }
+
+    /// The runs of `shard`, or all of them without one, in order.
+    #[must_use]
+    pub fn runs_of(&self, shard: Option<Shard>) -> Vec<u64> {
+        match shard {
+            None => (0..self.runs()).collect(),
+            Some(s) => s.runs(self.runs()).collect(),
+        }
     }
 
     /// `true` if the file sweeps `path` (a grid or Monte Carlo key).

@@ -194,3 +194,26 @@ fn set_keeps_integers_exact() {
     };
     assert_eq!(n.seed, u64::try_from(seed).unwrap());
 }
+
+/// The shards of N partition the runs: every run in exactly one shard, each shard in order.
+#[test]
+fn shards_partition_the_runs() {
+    let spec = parse_text(&format!(
+        "{INLINE}\n[grid]\n\"nominal.mass_factor\" = {{ linspace = [0.5, 1.5, 11] }}\n"
+    ))
+    .unwrap();
+    assert_eq!(spec.runs_of(None), (0..11).collect::<Vec<_>>());
+    for count in 1..=12 {
+        let mut seen = vec![0; 11];
+        for index in 0..count {
+            let shard = Shard { index, count };
+            let runs = spec.runs_of(Some(shard));
+            assert!(runs.windows(2).all(|w| w[0] < w[1]), "{shard:?}: {runs:?}");
+            for r in runs {
+                assert!(shard.contains(r));
+                seen[usize::try_from(r).unwrap()] += 1;
+            }
+        }
+        assert!(seen.iter().all(|n| *n == 1), "N = {count}: {seen:?}");
+    }
+}
