@@ -105,16 +105,5 @@ pub(crate) fn file_safe_names<'a>(names: impl IntoIterator<Item = &'a str>) -> V
 /// # Errors
 /// `<file>: cannot read the file: …`, or `<file>: the file is … bytes; …`.
 pub(crate) fn read_text(file: &Path) -> Result<String, CliError> {
-    let limit = tethys_scenario::MAX_FILE_BYTES;
-    tethys_core::read_text_at_most(file, limit as u64).map_err(|e| match e {
-        tethys_core::ReadTextError::TooLarge { bytes } => CliError::in_file(
-            file,
-            format!(
-                "the file is {bytes} bytes; a scenario or sweep file is at most {limit} bytes (1 MiB)"
-            ),
-        ),
-        tethys_core::ReadTextError::Io(e) => {
-            CliError::in_file(file, format!("cannot read the file: {e}"))
-        }
-    })
+    tethys_scenario::text::read_file(file).map_err(|e| CliError::input(e.to_string()))
 }

@@ -85,18 +85,17 @@ impl Sensitivity {
 
     fn new(spec: SweepSpec, file: &Path) -> Result<Self, ReproError> {
         let parameters = spec.parameters();
-        let column = |key: &str| parameters.iter().position(|p| *p == key);
-        let columns = [
-            column(KEYS[0]),
-            column(KEYS[1]),
-            column(KEYS[2]),
-            column(KEYS[3]),
-        ];
+        let columns = KEYS.map(|key| parameters.iter().position(|p| *p == key));
         match columns {
-            [Some(a), Some(b), Some(c), Some(d)] if spec.random.is_empty() && parameters.len() == 4 => {
-                Ok(Self { spec, columns: [a, b, c, d] })
+            [Some(a), Some(b), Some(c), Some(d)]
+                if spec.random.is_empty() && parameters.len() == KEYS.len() =>
+            {
+                Ok(Self {
+                    spec,
+                    columns: [a, b, c, d],
+                })
             }
-            _ => Err(ScenarioError::Sweep {
+            _ => Err(ScenarioError::File {
                 file: file.display().to_string(),
                 message: format!(
                     "the sensitivity sweep has a [grid] of exactly {} and no [monte_carlo] (it has: {})",
@@ -133,7 +132,11 @@ impl Sensitivity {
     /// The setting of run `run`.
     #[must_use]
     pub fn setting(&self, run: u64) -> Setting {
-        let values = self.spec.values(run);
+        self.setting_of(&self.spec.values(run))
+    }
+
+    /// The setting of a run with these parameter values ([`SweepSpec::values`]).
+    fn setting_of(&self, values: &[f64]) -> Setting {
         let at = |i: usize| values.get(self.columns[i]).copied().unwrap_or(f64::NAN);
         Setting {
             t_end: at(0),
@@ -187,12 +190,13 @@ pub fn run_sweep(sweep: &Sensitivity, progress: bool) -> Result<Vec<SweepRow>, R
     let rows = (0..sweep.spec.runs())
         .into_par_iter()
         .map(|run| {
-            let scenario = sweep.spec.scenario(run, &sweep.spec.values(run))?;
+            let values = sweep.spec.values(run);
+            let scenario = sweep.spec.scenario(run, &values)?;
             let (experiment, _) = run_experiment(&scenario, false)?;
             let claims = judge(&experiment);
             bar.inc(1);
             Ok(SweepRow {
-                setting: sweep.setting(run),
+                setting: sweep.setting_of(&values),
                 experiment,
                 claims,
             })

@@ -145,11 +145,12 @@ pub enum ScenarioError {
         /// The length of the text, bytes.
         bytes: usize,
     },
-    /// A sweep file that cannot be read or checked ([`sweep`](crate::sweep)); the message
-    /// gives the line and column where known.
+    /// A scenario or sweep file that cannot be read ([`text::read_file`](crate::text::read_file)),
+    /// or a sweep file that does not check ([`sweep`](crate::sweep)); the message gives the line
+    /// and column where known.
     #[error("{file}: {message}")]
-    Sweep {
-        /// The sweep file (or the scenario file it names, when that one is at fault).
+    File {
+        /// The file (for a sweep, the scenario file it names when that one is at fault).
         file: String,
         /// What is wrong.
         message: String,

@@ -295,19 +295,10 @@ impl SweepSpec {
 /// Reads and checks the sweep file `file` (at most [`MAX_FILE_BYTES`](crate::MAX_FILE_BYTES)).
 ///
 /// # Errors
-/// [`ScenarioError::Sweep`]: a one-line message starting with the file name (and the line and
+/// [`ScenarioError::File`]: a one-line message starting with the file name (and the line and
 /// column where known).
 pub fn read(file: &Path) -> Result<SweepSpec, ScenarioError> {
-    let limit = crate::MAX_FILE_BYTES;
-    let text = tethys_core::read_text_at_most(file, limit as u64).map_err(|e| match e {
-        tethys_core::ReadTextError::TooLarge { bytes } => in_file(
-            file,
-            format!(
-                "the file is {bytes} bytes; a scenario or sweep file is at most {limit} bytes (1 MiB)"
-            ),
-        ),
-        tethys_core::ReadTextError::Io(e) => in_file(file, format!("cannot read the file: {e}")),
-    })?;
+    let text = crate::text::read_file(file)?;
     parse(&text, file)
 }
 
@@ -322,7 +313,7 @@ pub fn is_sweep(text: &str) -> bool {
 
 /// An error in the sweep file `file`.
 fn in_file(file: &Path, message: impl core::fmt::Display) -> ScenarioError {
-    ScenarioError::Sweep {
+    ScenarioError::File {
         file: file.display().to_string(),
         message: message.to_string(),
     }

@@ -1,6 +1,7 @@
-//! Small helpers for messages about text files, shared by the scenario parser and the `tethys`
-//! command line: the nearest valid key for a "did you mean" hint, and the line and column of a
-//! byte offset.
+//! Small helpers for text files and messages about them, shared by the scenario parser, the
+//! sweep planner and the `tethys` command line: the bounded reader of scenario and sweep files,
+//! a file's default name, the nearest valid key for a "did you mean" hint, and the line and
+//! column of a byte offset.
 //!
 //! Key paths (`controllers[1].surface.k1`) are [`KeyPath`](crate::KeyPath); numbers in files
 //! are written with [`tethys_core::Number`].
@@ -93,6 +94,26 @@ fn edit_distance(a: &str, b: &str) -> usize {
         }
     }
     d[a.len() * width + b.len()]
+}
+
+/// The text of a scenario or sweep file of at most [`MAX_FILE_BYTES`](crate::MAX_FILE_BYTES),
+/// as the `tethys` command line and [`sweep::read`](crate::sweep::read) read them.
+///
+/// # Errors
+/// [`ScenarioError::File`](crate::ScenarioError::File): `<file>: cannot read the file: …`, or
+/// `<file>: the file is … bytes; …` for a longer file.
+pub fn read_file(file: &std::path::Path) -> Result<String, crate::ScenarioError> {
+    let limit = crate::MAX_FILE_BYTES;
+    let error = |message: String| crate::ScenarioError::File {
+        file: file.display().to_string(),
+        message,
+    };
+    tethys_core::read_text_at_most(file, limit as u64).map_err(|e| match e {
+        tethys_core::ReadTextError::TooLarge { bytes } => error(format!(
+            "the file is {bytes} bytes; a scenario or sweep file is at most {limit} bytes (1 MiB)"
+        )),
+        tethys_core::ReadTextError::Io(e) => error(format!("cannot read the file: {e}")),
+    })
 }
 
 /// The file name without its extension, the default name of a scenario or sweep (`"scenario"`

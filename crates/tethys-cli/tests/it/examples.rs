@@ -56,9 +56,9 @@ fn every_example_sweep_runs_with_t_shortened() {
         let file = sweeps.join(name);
         // The reproduction's sensitivity sweep varies T itself (135 settings up to 30 s): it
         // runs in `cargo xtask repro`; here every one of its runs' scenarios is checked.
-        if std::fs::read_to_string(&file)
+        if tethys_scenario::sweep::read(&file)
             .unwrap()
-            .contains("\n\"timing.t_end\" = [")
+            .sweeps("timing.t_end")
         {
             tethys_in(&dir, &["check", file.to_str().unwrap()]).ok();
             continue;
