@@ -7,7 +7,6 @@ use crate::overrides;
 use crate::report;
 use crate::sweep::spec;
 use crate::ui::Ui;
-use rayon::prelude::*;
 use std::path::Path;
 use tethys_scenario::Scenario;
 
@@ -17,21 +16,8 @@ fn check_file(file: &Path, set: &[overrides::Override]) -> Result<String, CliErr
     if spec::is_sweep(&text) {
         let sweep = spec::parse(&text, file, set, None)?;
         let runs = sweep.runs();
-        let invalid: Vec<(u64, String)> = (0..runs)
-            .into_par_iter()
-            .filter_map(|r| {
-                sweep
-                    .scenario(r, &sweep.values(r))
-                    .err()
-                    .map(|e| (r, e.to_string()))
-            })
-            .collect();
-        if let Some((_, first)) = invalid.first() {
-            let more = match invalid.len() {
-                1 => String::new(),
-                n => format!(" ({} more invalid runs)", n - 1),
-            };
-            return Err(CliError::in_file(file, format!("{first}{more}")));
+        if let (_, Some(first)) = crate::sweep::invalid_runs(&sweep, 0..runs) {
+            return Err(CliError::in_file(file, first));
         }
         return Ok(format!(
             "ok: {}: sweep `{}`: {runs} runs × {} controllers ({}), seed {}",

@@ -39,9 +39,7 @@ pub(crate) fn folder_of(file: &Path) -> &Path {
 /// The message for a scenario that could not be read or parsed.
 pub(crate) fn file_error(file: &Path, e: &ScenarioError) -> CliError {
     match e {
-        ScenarioError::Io { message, .. } => {
-            CliError::in_file(file, format!("cannot read the file: {message}"))
-        }
+        ScenarioError::File { message, .. } => CliError::in_file(file, message),
         other => CliError::in_file(file, other),
     }
 }

@@ -150,6 +150,27 @@ pub(crate) fn thread_pool(threads: Option<u16>) -> Result<rayon::ThreadPool, Cli
         .map_err(|e| CliError::input(format!("cannot start the worker threads: {e}")))
 }
 
+/// The runs among `runs` whose scenario is invalid, each with its message, in run order; and
+/// the first message with the count of the others (`… (3 more invalid runs)`).
+pub(crate) fn invalid_runs(
+    spec: &SweepSpec,
+    runs: impl IntoParallelIterator<Item = u64>,
+) -> (Vec<(u64, String)>, Option<String>) {
+    let invalid: Vec<(u64, String)> = runs
+        .into_par_iter()
+        .filter_map(|r| {
+            spec.scenario(r, &spec.values(r))
+                .err()
+                .map(|e| (r, e.to_string()))
+        })
+        .collect();
+    let first = invalid.first().map(|(_, first)| match invalid.len() {
+        1 => first.clone(),
+        n => format!("{first} ({} more invalid runs)", n - 1),
+    });
+    (invalid, first)
+}
+
 /// Phase 1 of a sweep: every run's scenario must be valid. Returns the invalid runs (with
 /// `skip_invalid`; without, the first is an error).
 pub(crate) fn check_runs(
@@ -160,34 +181,22 @@ pub(crate) fn check_runs(
     ui: Ui,
     file: &Path,
 ) -> Result<Vec<(u64, String)>, CliError> {
-    let invalid: Vec<(u64, String)> = pool.install(|| {
-        runs.par_iter()
-            .filter_map(|&r| {
-                spec.scenario(r, &spec.values(r))
-                    .err()
-                    .map(|e| (r, e.to_string()))
-            })
-            .collect()
-    });
-    if let Some((_, first)) = invalid.first() {
-        if skip_invalid {
-            ui.warn(&format!(
-                "{} of {} runs make an invalid scenario and are recorded as `invalid` rows; the first: {first}",
-                invalid.len(),
-                runs.len()
-            ));
-        } else {
-            let more = match invalid.len() {
-                1 => String::new(),
-                n => format!(" ({} more invalid runs)", n - 1),
-            };
+    let (invalid, first) = pool.install(|| invalid_runs(spec, runs.par_iter().copied()));
+    match (first, invalid.first()) {
+        (Some(_), Some((_, one))) if skip_invalid => ui.warn(&format!(
+            "{} of {} runs make an invalid scenario and are recorded as `invalid` rows; the first: {one}",
+            invalid.len(),
+            runs.len()
+        )),
+        (Some(first), _) => {
             return Err(CliError::in_file(
                 file,
                 format!(
-                    "{first}{more}; nothing was run (--skip-invalid records such runs as `invalid` rows)"
+                    "{first}; nothing was run (--skip-invalid records such runs as `invalid` rows)"
                 ),
             ));
         }
+        _ => {}
     }
     Ok(invalid)
 }

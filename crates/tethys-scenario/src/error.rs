@@ -127,14 +127,6 @@ pub enum ScenarioError {
         /// The simulator's error.
         message: String,
     },
-    /// A scenario file could not be read.
-    #[error("cannot read `{file}`: {message}")]
-    Io {
-        /// The file.
-        file: String,
-        /// The operating system's error.
-        message: String,
-    },
     /// A scenario text longer than [`MAX_FILE_BYTES`](crate::MAX_FILE_BYTES): no scenario is
     /// that long, and parsing megabytes of keys only to refuse them takes seconds and gigabytes.
     #[error(

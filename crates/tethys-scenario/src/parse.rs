@@ -88,21 +88,12 @@ impl Scenario {
     ///
     /// # Errors
     ///
-    /// [`ScenarioError::Io`] if the file cannot be read, otherwise as
+    /// [`ScenarioError::File`] if the file cannot be read or is over 1 MiB
+    /// ([`text::read_file`](crate::text::read_file)), otherwise as
     /// [`from_toml_str`](Self::from_toml_str).
     pub fn from_file(path: impl AsRef<Path>) -> Result<Self, ScenarioError> {
         let path = path.as_ref();
-        let text = tethys_core::read_text_at_most(path, crate::MAX_FILE_BYTES as u64).map_err(
-            |e| match e {
-                tethys_core::ReadTextError::TooLarge { bytes } => ScenarioError::TooLarge {
-                    bytes: usize::try_from(bytes).unwrap_or(usize::MAX),
-                },
-                tethys_core::ReadTextError::Io(e) => ScenarioError::Io {
-                    file: path.display().to_string(),
-                    message: e.to_string(),
-                },
-            },
-        )?;
+        let text = crate::text::read_file(path)?;
         let dir = path.parent().unwrap_or_else(|| Path::new(""));
         Self::parse_in(&text, Some(dir))
     }

@@ -398,9 +398,7 @@ pub fn parse(text: &str, file: &Path) -> Result<SweepSpec, ScenarioError> {
         Node::String(path) => {
             let path = file.parent().unwrap_or(Path::new("")).join(path);
             let s = Scenario::from_file(&path).map_err(|e| match e {
-                ScenarioError::Io { message, .. } => {
-                    in_file(&path, format!("cannot read the file: {message}"))
-                }
+                ScenarioError::File { .. } => e,
                 other => in_file(&path, other),
             })?;
             (s, Some(path))

@@ -645,10 +645,14 @@ fn invalid_draws_stop_the_sweep_before_any_run_unless_skipped() {
         &[
             "line 4, column 1: run ",
             "sets nominal.mass_factor = -",
-            "nothing was run",
+            "more invalid runs); nothing was run",
         ],
     );
     assert!(line.contains("`nominal.mass_factor`"), "{line}");
+    // `tethys check` finds the same runs, with the same message.
+    let checked = tethys_in(&dir, &["check", &sweep]).fails(1, &["more invalid runs)"]);
+    let first = |l: &str| l.split(" (").next().unwrap_or_default().to_owned();
+    assert_eq!(first(&checked), first(&line), "{checked}");
     assert!(
         entries(&dir.join("o")).is_empty(),
         "{:?}",

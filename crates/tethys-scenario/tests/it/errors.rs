@@ -321,9 +321,14 @@ fn torque_limit_must_be_positive() {
 }
 
 #[test]
-fn missing_file_is_an_io_error() {
+fn missing_file_is_a_file_error() {
     let e = Scenario::from_file("/nonexistent/scenario.toml").unwrap_err();
-    assert!(matches!(e, ScenarioError::Io { .. }), "{e:?}");
+    assert!(matches!(e, ScenarioError::File { .. }), "{e:?}");
+    assert!(
+        e.to_string()
+            .starts_with("/nonexistent/scenario.toml: cannot read the file: "),
+        "{e}"
+    );
 }
 
 /// Issue 16, case 6: what `run` refuses before time starts, validation refuses too, naming the
