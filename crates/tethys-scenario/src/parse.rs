@@ -180,7 +180,7 @@ fn serde_error(text: &str, tree: &DeTable<'_>, e: &toml::de::Error) -> ScenarioE
 
 /// Turns serde's message into a typed error. `path` is where the error points: the key itself
 /// for unknown keys, the value for wrong types, the enclosing table for missing keys.
-fn classify(path: KeyPath, message: &str, pos: Option<(u32, u32)>) -> ScenarioError {
+pub(crate) fn classify(path: KeyPath, message: &str, pos: Option<(u32, u32)>) -> ScenarioError {
     let (line, column) = pos.unzip();
     let message = first_line(message);
     if let Some(rest) = message.strip_prefix("unknown field ") {

@@ -2,10 +2,15 @@
 //! so that missing ones get our own messages), and the conversions between them and the resolved
 //! [`Scenario`] model.
 //!
-//! Tables that come in several kinds (`[[controllers]]`, `[reference]`, `[disturbance]`,
-//! `[sensor]`, `[observer]`) are read as one flat table holding the keys of every kind, and then
-//! checked against the keys of the kind given. This keeps serde's own error positions exact (no
-//! buffering of internally tagged enums) and lets us say "`k1` is not a parameter of `smc`".
+//! Tables that come in several kinds are read in one of two ways. A controller (with its
+//! `surface`) and the observer are read whole ([`Entry`]): the keys every kind has are taken
+//! out, and the rest is read into the kind's own parameters, the schema's `…Spec` structs
+//! (`deny_unknown_fields`, Table 1 for a missing key), so that those structs are the one list of
+//! their keys. Their serde errors carry no position; the key path they name finds it in the
+//! file. `[plant]`, `[reference]`, `[disturbance]` and `[sensor]`, whose required keys have
+//! messages of their own, are read as one flat table holding the keys of every kind, and then
+//! checked against the keys of the kind given. Either way an unknown key is reported as
+//! "`k1` is not a parameter of `smc`", with the kind's keys.
 //!
 //! Writing goes through the TOML serializer only (`to_toml_string`, and the value tree of
 //! overrides), which leaves out a field that is `None`: no field needs `skip_serializing_if`.
@@ -21,6 +26,7 @@ use crate::schema::{
     TorqueLimitSpec, UrdfSpec,
 };
 use crate::text::suggest;
+use serde::de::DeserializeOwned;
 use serde::de::{self, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::collections::BTreeMap;
@@ -164,7 +170,7 @@ pub(crate) struct RawScenario {
     pub(crate) description: Option<String>,
     pub(crate) plant: Option<RawPlant>,
     pub(crate) nominal: Option<NominalSpec>,
-    pub(crate) observer: Option<RawObserver>,
+    pub(crate) observer: Option<Entry<ObserverSpec>>,
     pub(crate) reference: Option<RawSignal>,
     pub(crate) disturbance: Option<RawSignal>,
     pub(crate) timing: Option<RawTiming>,
@@ -172,7 +178,7 @@ pub(crate) struct RawScenario {
     pub(crate) limits: Option<RawLimits>,
     pub(crate) sensor: Option<RawSensor>,
     pub(crate) metrics: Option<MetricsSpec>,
-    pub(crate) controllers: Option<Vec<RawController>>,
+    pub(crate) controllers: Option<Vec<Entry<ControllerSpec>>>,
 }
 
 /// Lists the keys of `$self` that are present, as `&'static str`.
@@ -182,18 +188,6 @@ macro_rules! present_keys {
         $( if $self.$field.is_some() { keys.push($key); } )*
         keys
     }};
-}
-
-/// `[observer]`.
-#[derive(Debug, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct RawObserver {
-    pub(crate) kind: Option<ObserverKind>,
-    pub(crate) zeta1: Option<JointValues>,
-    pub(crate) zeta2: Option<JointValues>,
-    pub(crate) zeta3: Option<JointValues>,
-    pub(crate) zeta4: Option<JointValues>,
-    pub(crate) output: Option<tethys_observers::DisturbanceOutput>,
 }
 
 /// `kind` of `[observer]`.
@@ -508,32 +502,6 @@ pub(crate) enum SensorKind {
     Noisy,
 }
 
-/// One `[[controllers]]` entry.
-#[derive(Debug, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct RawController {
-    pub(crate) kind: Option<ControllerKind>,
-    pub(crate) name: Option<String>,
-    pub(crate) compensate: Option<bool>,
-    pub(crate) torque_limit: Option<RawTorque>,
-    pub(crate) k: Option<JointValues>,
-    pub(crate) gamma: Option<JointValues>,
-    pub(crate) eta: Option<JointValues>,
-    pub(crate) k1: Option<JointValues>,
-    pub(crate) k2: Option<JointValues>,
-    pub(crate) omega1: Option<f64>,
-    pub(crate) phi1: Option<f64>,
-    pub(crate) alpha_m: Option<f64>,
-    pub(crate) r0: Option<f64>,
-    pub(crate) rho0: Option<f64>,
-    pub(crate) kappa: Option<f64>,
-    pub(crate) alpha0: Option<JointValues>,
-    pub(crate) beta0: Option<JointValues>,
-    pub(crate) adaptation: Option<tethys_controllers::Adaptation>,
-    pub(crate) beta_placement: Option<tethys_controllers::BetaPlacement>,
-    pub(crate) surface: Option<RawSurface>,
-}
-
 /// `kind` of a surface.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -551,21 +519,6 @@ impl SurfaceKind {
             Self::Nftsm => "nftsm",
         }
     }
-}
-
-/// `surface` of a controller.
-#[derive(Debug, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct RawSurface {
-    pub(crate) kind: Option<SurfaceKind>,
-    pub(crate) sigma0: Option<JointValues>,
-    pub(crate) sigma: Option<JointValues>,
-    pub(crate) sigma1: Option<JointValues>,
-    pub(crate) sigma2: Option<JointValues>,
-    pub(crate) phi: Option<JointValues>,
-    pub(crate) lp: Option<f64>,
-    pub(crate) l: Option<u32>,
-    pub(crate) p: Option<u32>,
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -622,6 +575,11 @@ impl RawScenario {
     /// (see [`Scenario::validate`]).
     pub(crate) fn resolve(self) -> Result<Scenario, ScenarioError> {
         let root = KeyPath::root();
+        // The tables read whole first: their unknown keys before any missing table.
+        let observer = observer(
+            self.observer.map(Entry::read).unwrap_or_default(),
+            &root.key("observer"),
+        )?;
         let controllers = self.controllers.ok_or_else(|| {
             ScenarioError::missing(
                 "controllers",
@@ -631,7 +589,7 @@ impl RawScenario {
         let controllers = controllers
             .into_iter()
             .enumerate()
-            .map(|(i, c)| c.resolve(&root.key("controllers").index(i)))
+            .map(|(i, c)| controller(c.read(), &root.key("controllers").index(i)))
             .collect::<Result<Vec<_>, _>>()?;
         let reference = self
             .reference
@@ -660,10 +618,7 @@ impl RawScenario {
             description: self.description,
             plant: self.plant.unwrap_or_default().resolve(&root.key("plant"))?,
             nominal: self.nominal.unwrap_or_default(),
-            observer: self
-                .observer
-                .unwrap_or_default()
-                .resolve(&root.key("observer"))?,
+            observer,
             controllers,
             reference,
             disturbance,
@@ -690,7 +645,7 @@ impl RawScenario {
                 urdf: s.nominal.urdf.as_deref().map(absolute),
                 ..s.nominal.clone()
             }),
-            observer: Some(RawObserver::from_spec(&s.observer)),
+            observer: Some(Entry::Written(s.observer)),
             reference: Some(RawSignal::from_signal(&s.reference)),
             disturbance: Some(RawSignal::from_signal(&s.disturbance)),
             timing: Some(RawTiming {
@@ -705,49 +660,7 @@ impl RawScenario {
             }),
             sensor: Some(RawSensor::from_spec(&s.sensor)),
             metrics: Some(s.metrics),
-            controllers: Some(s.controllers.iter().map(RawController::from_spec).collect()),
-        }
-    }
-}
-
-impl RawObserver {
-    fn resolve(self, path: &KeyPath) -> Result<ObserverSpec, ScenarioError> {
-        let kind = self.kind.unwrap_or(ObserverKind::Hostdo);
-        let present = present_keys!(self;
-            zeta1 => "zeta1", zeta2 => "zeta2", zeta3 => "zeta3", zeta4 => "zeta4",
-            output => "output");
-        match kind {
-            ObserverKind::None => {
-                check_kind_keys(path, "observer", "none", &present, &[])?;
-                Ok(ObserverSpec::None)
-            }
-            ObserverKind::Hostdo => {
-                let d = HostdoSpec::default();
-                Ok(ObserverSpec::Hostdo(HostdoSpec {
-                    zeta1: self.zeta1.unwrap_or(d.zeta1),
-                    zeta2: self.zeta2.unwrap_or(d.zeta2),
-                    zeta3: self.zeta3.unwrap_or(d.zeta3),
-                    zeta4: self.zeta4.unwrap_or(d.zeta4),
-                    output: self.output.unwrap_or(d.output),
-                }))
-            }
-        }
-    }
-
-    fn from_spec(spec: &ObserverSpec) -> Self {
-        match spec {
-            ObserverSpec::None => Self {
-                kind: Some(ObserverKind::None),
-                ..Self::default()
-            },
-            ObserverSpec::Hostdo(h) => Self {
-                kind: Some(ObserverKind::Hostdo),
-                zeta1: Some(h.zeta1),
-                zeta2: Some(h.zeta2),
-                zeta3: Some(h.zeta3),
-                zeta4: Some(h.zeta4),
-                output: Some(h.output),
-            },
+            controllers: Some(s.controllers.iter().cloned().map(Entry::Written).collect()),
         }
     }
 }
@@ -1079,286 +992,6 @@ impl RawSensor {
     }
 }
 
-const REACHING_KEYS: &[&str] = &["k", "gamma", "eta"];
-const CNFT_KEYS: &[&str] = &[
-    "k1",
-    "k2",
-    "omega1",
-    "phi1",
-    "alpha_m",
-    "r0",
-    "rho0",
-    "kappa",
-    "alpha0",
-    "beta0",
-    "adaptation",
-    "beta_placement",
-];
-
-impl RawController {
-    fn present(&self) -> Vec<&'static str> {
-        present_keys!(self;
-            k => "k", gamma => "gamma", eta => "eta", k1 => "k1", k2 => "k2",
-            omega1 => "omega1", phi1 => "phi1", alpha_m => "alpha_m", r0 => "r0",
-            rho0 => "rho0", kappa => "kappa", alpha0 => "alpha0", beta0 => "beta0",
-            adaptation => "adaptation", beta_placement => "beta_placement")
-    }
-
-    fn resolve(self, path: &KeyPath) -> Result<ControllerSpec, ScenarioError> {
-        let kind = self.kind.ok_or_else(|| {
-            ScenarioError::missing(
-                path.key("kind").render(),
-                "the controller family: smc, nsm, nftsm or cnft-asta",
-            )
-        })?;
-        let allowed = match kind {
-            ControllerKind::CnftAsta => CNFT_KEYS,
-            _ => REACHING_KEYS,
-        };
-        check_kind_keys(
-            path,
-            "a controller of kind",
-            kind.as_str(),
-            &self.present(),
-            allowed,
-        )?;
-        let surface_path = path.key("surface");
-        let surface = self.surface.unwrap_or_default();
-        let reaching = || {
-            let d = ReachingSpec::default();
-            ReachingSpec {
-                k: self.k.unwrap_or(d.k),
-                gamma: self.gamma.unwrap_or(d.gamma),
-                eta: self.eta.unwrap_or(d.eta),
-            }
-        };
-        let own = match kind {
-            ControllerKind::Smc => Some(SurfaceKind::Linear),
-            ControllerKind::Nsm => Some(SurfaceKind::Nsm),
-            ControllerKind::Nftsm => Some(SurfaceKind::Nftsm),
-            ControllerKind::CnftAsta => None,
-        };
-        if let (Some(own), Some(given)) = (own, surface.kind)
-            && own != given
-        {
-            return Err(ScenarioError::invalid(
-                surface_path.key("kind").render(),
-                format!(
-                    "a `{}` controller has the {} surface; the exponential reaching law on the \
-                     linear, NSM or NFTSM surface is `smc`, `nsm` or `nftsm`, and `cnft-asta` \
-                     takes any surface",
-                    kind.as_str(),
-                    own.as_str()
-                ),
-            ));
-        }
-        let law = match kind {
-            ControllerKind::Smc => ControlLaw::Smc {
-                reaching: reaching(),
-                surface: surface.linear(&surface_path, "smc")?,
-            },
-            ControllerKind::Nsm => ControlLaw::Nsm {
-                reaching: reaching(),
-                surface: surface.nsm(&surface_path, "nsm")?,
-            },
-            ControllerKind::Nftsm => ControlLaw::Nftsm {
-                reaching: reaching(),
-                surface: surface.nftsm(&surface_path, "nftsm")?,
-            },
-            ControllerKind::CnftAsta => {
-                let d = CnftAstaSpec::default();
-                ControlLaw::CnftAsta {
-                    params: CnftAstaSpec {
-                        k1: self.k1.unwrap_or(d.k1),
-                        k2: self.k2.unwrap_or(d.k2),
-                        omega1: self.omega1.unwrap_or(d.omega1),
-                        phi1: self.phi1.unwrap_or(d.phi1),
-                        alpha_m: self.alpha_m.unwrap_or(d.alpha_m),
-                        r0: self.r0.unwrap_or(d.r0),
-                        rho0: self.rho0.unwrap_or(d.rho0),
-                        kappa: self.kappa.unwrap_or(d.kappa),
-                        alpha0: self.alpha0.unwrap_or(d.alpha0),
-                        beta0: self.beta0.unwrap_or(d.beta0),
-                        adaptation: self.adaptation.unwrap_or(d.adaptation),
-                        beta_placement: self.beta_placement.unwrap_or(d.beta_placement),
-                    },
-                    surface: match surface.kind.unwrap_or(SurfaceKind::Nftsm) {
-                        SurfaceKind::Linear => {
-                            SurfaceSpec::Linear(surface.linear(&surface_path, "linear")?)
-                        }
-                        SurfaceKind::Nsm => SurfaceSpec::Nsm(surface.nsm(&surface_path, "nsm")?),
-                        SurfaceKind::Nftsm => {
-                            SurfaceSpec::Nftsm(surface.nftsm(&surface_path, "cnft-asta")?)
-                        }
-                    },
-                }
-            }
-        };
-        Ok(ControllerSpec {
-            name: self.name.unwrap_or_else(|| kind.as_str().to_owned()),
-            compensate: self
-                .compensate
-                .unwrap_or_else(|| kind.compensates_by_default()),
-            torque_limit: self.torque_limit.map(|t| t.0),
-            law,
-        })
-    }
-
-    fn from_spec(c: &ControllerSpec) -> Self {
-        let mut raw = Self {
-            kind: Some(c.kind()),
-            name: Some(c.name.clone()),
-            compensate: Some(c.compensate),
-            torque_limit: c.torque_limit.map(RawTorque),
-            ..Self::default()
-        };
-        let reaching = |raw: &mut Self, r: &ReachingSpec| {
-            raw.k = Some(r.k);
-            raw.gamma = Some(r.gamma);
-            raw.eta = Some(r.eta);
-        };
-        let mut surface = RawSurface::default();
-        match &c.law {
-            ControlLaw::Smc {
-                reaching: r,
-                surface: s,
-            } => {
-                reaching(&mut raw, r);
-                surface.sigma0 = Some(s.sigma0);
-            }
-            ControlLaw::Nsm {
-                reaching: r,
-                surface: s,
-            } => {
-                reaching(&mut raw, r);
-                surface.sigma = Some(s.sigma);
-                surface.set_exponent(s.exponent);
-            }
-            ControlLaw::Nftsm {
-                reaching: r,
-                surface: s,
-            } => {
-                reaching(&mut raw, r);
-                surface.set_nftsm(s);
-            }
-            ControlLaw::CnftAsta {
-                params: p,
-                surface: s,
-            } => {
-                raw.k1 = Some(p.k1);
-                raw.k2 = Some(p.k2);
-                raw.omega1 = Some(p.omega1);
-                raw.phi1 = Some(p.phi1);
-                raw.alpha_m = Some(p.alpha_m);
-                raw.r0 = Some(p.r0);
-                raw.rho0 = Some(p.rho0);
-                raw.kappa = Some(p.kappa);
-                raw.alpha0 = Some(p.alpha0);
-                raw.beta0 = Some(p.beta0);
-                raw.adaptation = Some(p.adaptation);
-                raw.beta_placement = Some(p.beta_placement);
-                match s {
-                    SurfaceSpec::Linear(l) => {
-                        surface.kind = Some(SurfaceKind::Linear);
-                        surface.sigma0 = Some(l.sigma0);
-                    }
-                    SurfaceSpec::Nsm(n) => {
-                        surface.kind = Some(SurfaceKind::Nsm);
-                        surface.sigma = Some(n.sigma);
-                        surface.set_exponent(n.exponent);
-                    }
-                    SurfaceSpec::Nftsm(f) => surface.set_nftsm(f),
-                }
-            }
-        }
-        raw.surface = Some(surface);
-        raw
-    }
-}
-
-impl RawSurface {
-    fn present(&self) -> Vec<&'static str> {
-        present_keys!(self;
-            sigma0 => "sigma0", sigma => "sigma", sigma1 => "sigma1", sigma2 => "sigma2",
-            phi => "phi", lp => "lp", l => "l", p => "p")
-    }
-
-    fn exponent(&self, path: &KeyPath) -> Result<ExponentSpec, ScenarioError> {
-        match (self.lp, self.l, self.p) {
-            (None, None, None) => Ok(ExponentSpec::default()),
-            (Some(r), None, None) => Ok(ExponentSpec::Ratio(r)),
-            (None, Some(l), Some(p)) => Ok(ExponentSpec::Odd { l, p }),
-            (Some(_), _, _) => Err(ScenarioError::invalid(
-                path.key("lp").render(),
-                "give the exponent either as `lp` or as `l` and `p`, not both",
-            )),
-            (None, Some(_), None) => Err(ScenarioError::missing(
-                path.key("p").render(),
-                "`l` needs its denominator `p` (or give the ratio as `lp`)",
-            )),
-            (None, None, Some(_)) => Err(ScenarioError::missing(
-                path.key("l").render(),
-                "`p` needs its numerator `l` (or give the ratio as `lp`)",
-            )),
-        }
-    }
-
-    fn linear(&self, path: &KeyPath, kind: &str) -> Result<LinearSurfaceSpec, ScenarioError> {
-        check_kind_keys(path, "the surface of", kind, &self.present(), &["sigma0"])?;
-        Ok(LinearSurfaceSpec {
-            sigma0: self.sigma0.unwrap_or(LinearSurfaceSpec::default().sigma0),
-        })
-    }
-
-    fn nsm(&self, path: &KeyPath, kind: &str) -> Result<NsmSurfaceSpec, ScenarioError> {
-        check_kind_keys(
-            path,
-            "the surface of",
-            kind,
-            &self.present(),
-            &["sigma", "lp", "l", "p"],
-        )?;
-        Ok(NsmSurfaceSpec {
-            sigma: self.sigma.unwrap_or(NsmSurfaceSpec::default().sigma),
-            exponent: self.exponent(path)?,
-        })
-    }
-
-    fn nftsm(&self, path: &KeyPath, kind: &str) -> Result<NftsmSurfaceSpec, ScenarioError> {
-        check_kind_keys(
-            path,
-            "the surface of",
-            kind,
-            &self.present(),
-            &["sigma1", "sigma2", "phi", "lp", "l", "p"],
-        )?;
-        let d = NftsmSurfaceSpec::default();
-        Ok(NftsmSurfaceSpec {
-            sigma1: self.sigma1.unwrap_or(d.sigma1),
-            sigma2: self.sigma2.unwrap_or(d.sigma2),
-            phi: self.phi.unwrap_or(d.phi),
-            exponent: self.exponent(path)?,
-        })
-    }
-
-    fn set_exponent(&mut self, e: ExponentSpec) {
-        match e {
-            ExponentSpec::Odd { l, p } => {
-                self.l = Some(l);
-                self.p = Some(p);
-            }
-            ExponentSpec::Ratio(r) => self.lp = Some(r),
-        }
-    }
-
-    fn set_nftsm(&mut self, s: &NftsmSurfaceSpec) {
-        self.sigma1 = Some(s.sigma1);
-        self.sigma2 = Some(s.sigma2);
-        self.phi = Some(s.phi);
-        self.set_exponent(s.exponent);
-    }
-}
-
 /// Keys that are alternatives to each other in one table: setting one by an override removes
 /// the others (`h` replaces `substeps`, `lp` replaces `l` and `p`).
 pub(crate) const ALTERNATIVES: &[(&str, &[&str])] = &[
@@ -1368,3 +1001,419 @@ pub(crate) const ALTERNATIVES: &[(&str, &[&str])] = &[
     ("l", &["lp"]),
     ("p", &["lp"]),
 ];
+
+// ---------------------------------------------------------------------------------------------
+// Tables read whole: a controller, its surface and the observer. Their keys depend on their
+// kind, so the table is read as it is, the keys every kind has are taken out, and the rest is
+// read into the kind's own parameters (`deny_unknown_fields`, Table 1 where a key is missing).
+
+/// A table whose keys depend on its kind: read as a whole table (checked when it is resolved),
+/// or written from the resolved value.
+#[derive(Debug)]
+pub(crate) enum Entry<T> {
+    /// As read from a file or a value tree.
+    Read(toml::Table),
+    /// The resolved value, to be written.
+    Written(T),
+}
+
+impl<T> Entry<T> {
+    /// The table read (empty for a written value, which is never resolved again).
+    fn read(self) -> toml::Table {
+        match self {
+            Self::Read(t) => t,
+            Self::Written(_) => toml::Table::new(),
+        }
+    }
+}
+
+impl<'de, T> Deserialize<'de> for Entry<T> {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        toml::Table::deserialize(deserializer).map(Self::Read)
+    }
+}
+
+impl Serialize for Entry<ControllerSpec> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        match self {
+            Self::Read(t) => t.serialize(serializer),
+            Self::Written(c) => ControllerOut::of(c).serialize(serializer),
+        }
+    }
+}
+
+impl Serialize for Entry<ObserverSpec> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        #[derive(Serialize)]
+        struct Out<'a> {
+            kind: ObserverKind,
+            #[serde(flatten)]
+            gains: Option<&'a HostdoSpec>,
+        }
+        match self {
+            Self::Read(t) => t.serialize(serializer),
+            Self::Written(ObserverSpec::None) => Out {
+                kind: ObserverKind::None,
+                gains: None,
+            }
+            .serialize(serializer),
+            Self::Written(ObserverSpec::Hostdo(h)) => Out {
+                kind: ObserverKind::Hostdo,
+                gains: Some(h),
+            }
+            .serialize(serializer),
+        }
+    }
+}
+
+/// A controller as the file writes it: the law's and the surface's keys in their structs' order.
+#[derive(Serialize)]
+struct ControllerOut<'a> {
+    kind: ControllerKind,
+    name: &'a str,
+    compensate: bool,
+    torque_limit: Option<RawTorque>,
+    #[serde(flatten)]
+    law: LawOut<'a>,
+    surface: SurfaceOut<'a>,
+}
+
+#[derive(Serialize)]
+#[serde(untagged)]
+enum LawOut<'a> {
+    Reaching(&'a ReachingSpec),
+    CnftAsta(&'a CnftAstaSpec),
+}
+
+/// A surface as the file writes it; its `kind` only where the controller's kind does not say it.
+#[derive(Serialize)]
+struct SurfaceOut<'a> {
+    kind: Option<SurfaceKind>,
+    #[serde(flatten)]
+    params: SurfaceParamsOut<'a>,
+    #[serde(flatten)]
+    exponent: Option<ExponentSpec>,
+}
+
+#[derive(Serialize)]
+#[serde(untagged)]
+enum SurfaceParamsOut<'a> {
+    Linear(&'a LinearSurfaceSpec),
+    Nsm(&'a NsmSurfaceSpec),
+    Nftsm(&'a NftsmSurfaceSpec),
+}
+
+impl<'a> ControllerOut<'a> {
+    fn of(c: &'a ControllerSpec) -> Self {
+        use SurfaceParamsOut as P;
+        // The surface's kind where the controller's does not say it: CNFT-ASTA's other than NFTSM.
+        let (law, kind, params) = match &c.law {
+            ControlLaw::Smc { reaching, surface } => {
+                (LawOut::Reaching(reaching), None, P::Linear(surface))
+            }
+            ControlLaw::Nsm { reaching, surface } => {
+                (LawOut::Reaching(reaching), None, P::Nsm(surface))
+            }
+            ControlLaw::Nftsm { reaching, surface } => {
+                (LawOut::Reaching(reaching), None, P::Nftsm(surface))
+            }
+            ControlLaw::CnftAsta { params, surface } => match surface {
+                SurfaceSpec::Linear(l) => (
+                    LawOut::CnftAsta(params),
+                    Some(SurfaceKind::Linear),
+                    P::Linear(l),
+                ),
+                SurfaceSpec::Nsm(n) => {
+                    (LawOut::CnftAsta(params), Some(SurfaceKind::Nsm), P::Nsm(n))
+                }
+                SurfaceSpec::Nftsm(f) => (LawOut::CnftAsta(params), None, P::Nftsm(f)),
+            },
+        };
+        let exponent = match params {
+            P::Linear(_) => None,
+            P::Nsm(n) => Some(n.exponent),
+            P::Nftsm(f) => Some(f.exponent),
+        };
+        Self {
+            kind: c.kind(),
+            name: &c.name,
+            compensate: c.compensate,
+            torque_limit: c.torque_limit.map(RawTorque),
+            law,
+            surface: SurfaceOut {
+                kind,
+                params,
+                exponent,
+            },
+        }
+    }
+}
+
+/// `l` and `p`, or `lp`, as keys of the surface's table.
+impl Serialize for ExponentSpec {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(None)?;
+        match *self {
+            Self::Odd { l, p } => {
+                map.serialize_entry("l", &l)?;
+                map.serialize_entry("p", &p)?;
+            }
+            Self::Ratio(r) => map.serialize_entry("lp", &r)?,
+        }
+        map.end()
+    }
+}
+
+/// Reads a `T` from `value`, the value at `path`, with serde's error at the key it names.
+fn read<T: DeserializeOwned>(value: toml::Value, path: &KeyPath) -> Result<T, ScenarioError> {
+    T::deserialize(value).map_err(|e| {
+        // The value deserializer names the key below `path` in a last line "in `a.b`".
+        let text = e.to_string();
+        let below = text
+            .lines()
+            .find_map(|l| l.strip_prefix("in `")?.strip_suffix('`'))
+            .and_then(|p| KeyPath::parse(p).ok());
+        let mut at = path.clone();
+        if let Some(below) = below {
+            at.0.extend(below.0);
+        }
+        crate::parse::classify(at, e.message(), None)
+    })
+}
+
+/// Takes `key` out of the table at `path` and reads it.
+fn take<T: DeserializeOwned>(
+    table: &mut toml::Table,
+    key: &str,
+    path: &KeyPath,
+) -> Result<Option<T>, ScenarioError> {
+    table
+        .remove(key)
+        .map(|v| read(v, &path.key(key)))
+        .transpose()
+}
+
+/// Reads the parameters of kind `kind` from `rest`, the table at `path` without the keys every
+/// kind has (`common`). An unknown key is refused with the kind's keys (serde's, and `own`:
+/// those taken out before) and the nearest of them or of the common ones.
+fn kind_params<T: DeserializeOwned>(
+    rest: toml::Table,
+    path: &KeyPath,
+    (what, kind): (&str, &str),
+    own: &[&str],
+    common: &[&str],
+) -> Result<T, ScenarioError> {
+    read(toml::Value::Table(rest), path).map_err(|e| match e {
+        ScenarioError::UnknownKey {
+            path: key_path,
+            line,
+            column,
+            expected,
+            ..
+        } => {
+            let mut expected: Vec<String> = expected;
+            expected.extend(own.iter().map(|k| (*k).to_owned()));
+            let reason = if expected.is_empty() {
+                format!("{what} `{kind}` takes no parameters")
+            } else {
+                format!("{what} `{kind}` has: {}", expected.join(", "))
+            };
+            expected.extend(common.iter().map(|k| (*k).to_owned()));
+            let key = key_path.rsplit('.').next().unwrap_or_default();
+            let suggestion =
+                suggest(key, expected.iter().map(String::as_str)).map(|s| path.key(s).render());
+            ScenarioError::UnknownKey {
+                path: key_path,
+                reason: Some(reason),
+                line,
+                column,
+                suggestion,
+                expected,
+            }
+        }
+        other => other,
+    })
+}
+
+/// A kind without parameters.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct NoParameters {}
+
+/// `[observer]`: `kind` (HOSTDO by default) and the HOSTDO's gains.
+fn observer(mut table: toml::Table, path: &KeyPath) -> Result<ObserverSpec, ScenarioError> {
+    let kind = take(&mut table, "kind", path)?.unwrap_or(ObserverKind::Hostdo);
+    let common = ["kind"];
+    Ok(match kind {
+        ObserverKind::None => {
+            kind_params::<NoParameters>(table, path, ("observer", "none"), &[], &common)?;
+            ObserverSpec::None
+        }
+        ObserverKind::Hostdo => ObserverSpec::Hostdo(kind_params(
+            table,
+            path,
+            ("observer", "hostdo"),
+            &[],
+            &common,
+        )?),
+    })
+}
+
+/// The keys of a controller of any kind.
+const CONTROLLER_KEYS: [&str; 5] = ["kind", "name", "compensate", "torque_limit", "surface"];
+
+/// One `[[controllers]]` entry.
+fn controller(mut table: toml::Table, path: &KeyPath) -> Result<ControllerSpec, ScenarioError> {
+    let kind: ControllerKind = take(&mut table, "kind", path)?.ok_or_else(|| {
+        ScenarioError::missing(
+            path.key("kind").render(),
+            "the controller family: smc, nsm, nftsm or cnft-asta",
+        )
+    })?;
+    let name: Option<String> = take(&mut table, "name", path)?;
+    let compensate: Option<bool> = take(&mut table, "compensate", path)?;
+    let torque_limit: Option<RawTorque> = take(&mut table, "torque_limit", path)?;
+    let mut surface_table: toml::Table = take(&mut table, "surface", path)?.unwrap_or_default();
+    let what = ("a controller of kind", kind.as_str());
+    let reaching = |t| kind_params::<ReachingSpec>(t, path, what, &[], &CONTROLLER_KEYS);
+    let at = path.key("surface");
+    let law = match kind {
+        ControllerKind::Smc => {
+            surface_kind(&mut surface_table, &at, kind, Some(SurfaceKind::Linear))?;
+            ControlLaw::Smc {
+                reaching: reaching(table)?,
+                surface: kind_params(
+                    surface_table,
+                    &at,
+                    ("the surface of", "smc"),
+                    &[],
+                    &["kind"],
+                )?,
+            }
+        }
+        ControllerKind::Nsm => {
+            surface_kind(&mut surface_table, &at, kind, Some(SurfaceKind::Nsm))?;
+            ControlLaw::Nsm {
+                reaching: reaching(table)?,
+                surface: terminal(surface_table, &at, "nsm", |s: &mut NsmSurfaceSpec, e| {
+                    s.exponent = e
+                })?,
+            }
+        }
+        ControllerKind::Nftsm => {
+            surface_kind(&mut surface_table, &at, kind, Some(SurfaceKind::Nftsm))?;
+            ControlLaw::Nftsm {
+                reaching: reaching(table)?,
+                surface: terminal(
+                    surface_table,
+                    &at,
+                    "nftsm",
+                    |s: &mut NftsmSurfaceSpec, e| s.exponent = e,
+                )?,
+            }
+        }
+        ControllerKind::CnftAsta => {
+            let surface_kind = surface_kind(&mut surface_table, &at, kind, None)?;
+            let params = kind_params(table, path, what, &[], &CONTROLLER_KEYS)?;
+            let surface = match surface_kind {
+                SurfaceKind::Linear => SurfaceSpec::Linear(kind_params(
+                    surface_table,
+                    &at,
+                    ("the surface of", "linear"),
+                    &[],
+                    &["kind"],
+                )?),
+                SurfaceKind::Nsm => SurfaceSpec::Nsm(terminal(
+                    surface_table,
+                    &at,
+                    "nsm",
+                    |s: &mut NsmSurfaceSpec, e| s.exponent = e,
+                )?),
+                SurfaceKind::Nftsm => SurfaceSpec::Nftsm(terminal(
+                    surface_table,
+                    &at,
+                    "cnft-asta",
+                    |s: &mut NftsmSurfaceSpec, e| s.exponent = e,
+                )?),
+            };
+            ControlLaw::CnftAsta { params, surface }
+        }
+    };
+    Ok(ControllerSpec {
+        name: name.unwrap_or_else(|| kind.as_str().to_owned()),
+        compensate: compensate.unwrap_or_else(|| kind.compensates_by_default()),
+        torque_limit: torque_limit.map(|t| t.0),
+        law,
+    })
+}
+
+/// Takes the `kind` out of the surface table at `path` of a controller of kind `controller`,
+/// whose own surface kind is `own` (none for CNFT-ASTA, which takes any, NFTSM by default).
+fn surface_kind(
+    table: &mut toml::Table,
+    path: &KeyPath,
+    controller: ControllerKind,
+    own: Option<SurfaceKind>,
+) -> Result<SurfaceKind, ScenarioError> {
+    let given: Option<SurfaceKind> = take(table, "kind", path)?;
+    if let (Some(own), Some(given)) = (own, given)
+        && own != given
+    {
+        return Err(ScenarioError::invalid(
+            path.key("kind").render(),
+            format!(
+                "a `{}` controller has the {} surface; the exponential reaching law on the \
+                 linear, NSM or NFTSM surface is `smc`, `nsm` or `nftsm`, and `cnft-asta` \
+                 takes any surface",
+                controller.as_str(),
+                own.as_str()
+            ),
+        ));
+    }
+    Ok(own.or(given).unwrap_or(SurfaceKind::Nftsm))
+}
+
+/// A terminal surface (NSM or NFTSM) of the controller named `name`: its parameters and its
+/// exponent, which `set` puts in place.
+fn terminal<T: DeserializeOwned>(
+    mut table: toml::Table,
+    path: &KeyPath,
+    name: &str,
+    set: impl FnOnce(&mut T, ExponentSpec),
+) -> Result<T, ScenarioError> {
+    let exponent = exponent(&mut table, path)?;
+    let mut s: T = kind_params(
+        table,
+        path,
+        ("the surface of", name),
+        &["lp", "l", "p"],
+        &["kind"],
+    )?;
+    set(&mut s, exponent);
+    Ok(s)
+}
+
+/// The exponent of a terminal surface: `lp`, or `l` and `p`, taken out of its table.
+fn exponent(table: &mut toml::Table, path: &KeyPath) -> Result<ExponentSpec, ScenarioError> {
+    let lp: Option<f64> = take(table, "lp", path)?;
+    let l: Option<u32> = take(table, "l", path)?;
+    let p: Option<u32> = take(table, "p", path)?;
+    match (lp, l, p) {
+        (None, None, None) => Ok(ExponentSpec::default()),
+        (Some(r), None, None) => Ok(ExponentSpec::Ratio(r)),
+        (None, Some(l), Some(p)) => Ok(ExponentSpec::Odd { l, p }),
+        (Some(_), _, _) => Err(ScenarioError::invalid(
+            path.key("lp").render(),
+            "give the exponent either as `lp` or as `l` and `p`, not both",
+        )),
+        (None, Some(_), None) => Err(ScenarioError::missing(
+            path.key("p").render(),
+            "`l` needs its denominator `p` (or give the ratio as `lp`)",
+        )),
+        (None, None, Some(_)) => Err(ScenarioError::missing(
+            path.key("l").render(),
+            "`p` needs its numerator `l` (or give the ratio as `lp`)",
+        )),
+    }
+}

@@ -280,7 +280,8 @@ pub enum ObserverSpec {
 }
 
 /// Gains and output of the HOSTDO, eq. (4); Table 1 by default.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct HostdoSpec {
     /// ζ1, on ε1^[3/4].
     pub zeta1: JointValues,
@@ -755,7 +756,8 @@ impl ControlLaw {
 }
 
 /// The exponential reaching law `k s + (γ + η) sgn(s)` of the baselines (NOTES 10).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct ReachingSpec {
     /// The proportional gain k (k0, k'0, k''0 of Table 1).
     pub k: JointValues,
@@ -778,7 +780,8 @@ impl Default for ReachingSpec {
 }
 
 /// The linear surface `s = ė + σ0 e` of Controller 1.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct LinearSurfaceSpec {
     /// σ0 (Table 1: 1).
     pub sigma0: JointValues,
@@ -825,11 +828,13 @@ impl From<Exponent> for ExponentSpec {
 }
 
 /// The NSM surface `s = e + σ'0 ė^[l'/p']` of Controller 2.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct NsmSurfaceSpec {
     /// σ'0 (Table 1: 1).
     pub sigma: JointValues,
     /// l'/p' (default 9/7).
+    #[serde(skip)]
     pub exponent: ExponentSpec,
 }
 
@@ -845,7 +850,8 @@ impl Default for NsmSurfaceSpec {
 }
 
 /// The NFTSM surface (6), `s = e + σ1 e^[φ] + σ2 ė^[l/p]`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct NftsmSurfaceSpec {
     /// σ1 (Table 1: 1).
     pub sigma1: JointValues,
@@ -854,6 +860,7 @@ pub struct NftsmSurfaceSpec {
     /// φ > l/p (Table 1: 1.3).
     pub phi: JointValues,
     /// l/p (default 9/7).
+    #[serde(skip)]
     pub exponent: ExponentSpec,
 }
 
@@ -871,7 +878,8 @@ impl Default for NftsmSurfaceSpec {
 }
 
 /// Parameters of the CNFT-ASTA law (8) and the adaptive law (9); Table 1 by default.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct CnftAstaSpec {
     /// k1 (15).
     pub k1: JointValues,

@@ -1,8 +1,11 @@
 //! `docs/scenarios.md` documents every key the scenario schema accepts, and no key it doesn't.
 //!
 //! The accepted keys come from the parser itself: a key `zz_probe` put into a table is refused
-//! with the list of the keys that table has (serde's own field list), and a key is a table of
-//! its own when a probe inside it is refused the same way. The documented keys are the
+//! with the list of the keys that table has (serde's own field list, and the keys common to
+//! every kind for a table whose keys depend on its `kind`), and a key is a table of its own when
+//! a probe inside it is refused the same way. Where a table needs a `kind`, the probe is made
+//! with each kind the parser names for `kind = "zz_probe"`, and the table's keys are those of
+//! all its kinds. The documented keys are the
 //! backticked names in the first column of the `| key | … |` tables of the page, under the
 //! heading that names their table (`` ## `[plant]` ``, `` ### `[[plant.hydro]]` ``; "Top level"
 //! for the file's own keys; a heading without a table belongs to the one above it). A key
@@ -13,37 +16,69 @@ use tethys_scenario::{Scenario, ScenarioError};
 
 const PROBE: &str = "zz_probe";
 
-/// One step of a key path: a key, holding a table or an array of tables.
+/// One step of a key path: a key, holding a table or an array of tables, of a given `kind`.
 #[derive(Clone, Debug)]
 struct Step {
     key: String,
     array: bool,
+    kind: Option<String>,
 }
 
 /// The TOML document with the probe in the table at `path`.
 fn probe_document(path: &[Step]) -> String {
-    let mut value = format!("{{ {PROBE} = 1 }}");
-    for (i, step) in path.iter().enumerate().rev() {
-        let v = if step.array {
-            format!("[{value}]")
-        } else {
-            value
+    let mut inner = format!("{PROBE} = 1");
+    for step in path.iter().rev() {
+        let body = match &step.kind {
+            Some(kind) => format!("kind = \"{kind}\", {inner}"),
+            None => inner,
         };
-        if i == 0 {
-            return format!("{} = {v}\n", step.key);
-        }
-        value = format!("{{ {} = {v} }}", step.key);
+        let table = format!("{{ {body} }}");
+        let value = if step.array {
+            format!("[{table}]")
+        } else {
+            table
+        };
+        inner = format!("{} = {value}", step.key);
     }
-    format!("{PROBE} = 1\n")
+    format!("{inner}\n")
 }
 
-/// The keys of the table at `path`, or `None` if there is no table there.
+/// The key path of the table at `path[..=last]` as errors write it (`controllers[0].surface`).
+fn rendered(path: &[Step], last: usize) -> String {
+    path[..=last]
+        .iter()
+        .map(|s| format!("{}{}", s.key, if s.array { "[0]" } else { "" }))
+        .collect::<Vec<_>>()
+        .join(".")
+}
+
+/// The keys of the table at `path`, or `None` if there is no table there. Where a table on the
+/// way needs a `kind`, the keys of every kind.
 fn keys_at(path: &[Step]) -> Option<BTreeSet<String>> {
     match Scenario::from_toml_str(&probe_document(path)) {
         Err(ScenarioError::UnknownKey { path, expected, .. })
             if path.ends_with(PROBE) && !expected.is_empty() =>
         {
             Some(expected.into_iter().collect())
+        }
+        Err(ScenarioError::MissingKey { path: missing, .. }) => {
+            let at = (0..path.len()).find(|&j| missing == format!("{}.kind", rendered(path, j)))?;
+            let mut with_kind = path.to_vec();
+            with_kind[at].kind = Some(PROBE.to_owned());
+            let Err(ScenarioError::UnknownValue {
+                expected: kinds, ..
+            }) = Scenario::from_toml_str(&probe_document(&with_kind))
+            else {
+                return None;
+            };
+            let mut keys: Option<BTreeSet<String>> = None;
+            for kind in kinds {
+                with_kind[at].kind = Some(kind);
+                if let Some(k) = keys_at(&with_kind) {
+                    keys.get_or_insert_default().extend(k);
+                }
+            }
+            keys
         }
         _ => None,
     }
@@ -75,6 +110,7 @@ fn accepted(
             path.push(Step {
                 key: key.clone(),
                 array,
+                kind: None,
             });
             let is_table = keys_at(path).is_some();
             if is_table {

@@ -182,6 +182,50 @@ fn key_of_another_kind_is_rejected_with_the_kinds_keys() {
     );
 }
 
+/// The tables whose keys depend on their kind (a controller, its surface, the observer) are
+/// read whole and then into the kind's parameters: their errors still name the key, its line
+/// and column, and the nearest key among the kind's and the common ones.
+#[test]
+fn tables_of_a_kind_report_the_key_and_its_position() {
+    let e = parse_err(&BASE.replace("kind = \"smc\"", "kind = \"smc\"\nk = \"fast\""));
+    assert!(matches!(e, ScenarioError::WrongType { .. }), "{e:?}");
+    assert_eq!(e.path(), Some("controllers[0].k"));
+    assert_eq!(e.position(), Some((11, 5)), "{e}");
+    assert!(e.to_string().contains("expected a number"), "{e}");
+    // A typo of a key every controller has.
+    let e = parse_err(&BASE.replace("kind = \"smc\"", "kind = \"smc\"\ncompnsate = true"));
+    assert_eq!(e.position(), Some((11, 1)), "{e}");
+    assert!(
+        e.to_string()
+            .ends_with("did you mean `controllers[0].compensate`?"),
+        "{e}"
+    );
+    // A per-joint value of the wrong length inside a surface, and the surface's own keys.
+    let e = parse_err(&BASE.replace("lp = 1.2857", "lp = 1.2857\nsigma1 = []"));
+    assert_eq!(e.path(), Some("controllers[1].surface.sigma1"), "{e}");
+    assert_eq!(e.position(), Some((16, 1)), "{e}"); // an array: at its key
+    let e = parse_err(&BASE.replace("lp = 1.2857", "lp = 1.2857\nsigma0 = 1.0"));
+    assert_eq!(
+        e.to_string(),
+        "line 16, column 1: unknown key `controllers[1].surface.sigma0` (the surface of `nftsm` \
+         has: sigma1, sigma2, phi, lp, l, p), did you mean `controllers[1].surface.sigma1`?"
+    );
+    let e = parse_err(&format!("{BASE}\n[observer]\nzeta5 = 1.0\n"));
+    assert_eq!(
+        e.to_string(),
+        "line 18, column 1: unknown key `observer.zeta5` (observer `hostdo` has: zeta1, zeta2, \
+         zeta3, zeta4, output), did you mean `observer.zeta1`?"
+    );
+    let e = parse_err(&format!(
+        "{BASE}\n[observer]\nkind = \"none\"\nzeta1 = 1.0\n"
+    ));
+    assert!(
+        e.to_string()
+            .contains("unknown key `observer.zeta1` (observer `none` takes no parameters)"),
+        "{e}"
+    );
+}
+
 #[test]
 fn ts_not_a_multiple_of_h() {
     let text = BASE.replace("ts = 0.01", "ts = 0.01\nh = 0.003");
