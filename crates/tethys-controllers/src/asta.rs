@@ -40,13 +40,34 @@ pub enum BetaPlacement {
 ///
 /// `ω2` and `Φ2` are never given in the paper and are not needed: eq. (9) only uses their ratio
 /// through `κ` (NOTES 11).
+///
+/// The gains that may differ per joint (`k1`, `k2`, `α0`, `β0`, see [`AstaJointGains`]) have the
+/// type `G`: `f64` for the law, or what a caller keeps per joint (the scenario files' "a number,
+/// or one per joint"); [`map_joint_gains`](Self::map_joint_gains) converts between them, and
+/// [`Default`] is [`paper`](Self::paper) for any `G: From<f64>`. With the `serde` feature a
+/// missing field reads as Table 1's and an unknown one is an error.
+///
+/// ```
+/// use tethys_controllers::CnftAstaParams;
+/// let per_joint: CnftAstaParams<[f64; 2]> = CnftAstaParams::paper().map_joint_gains(|g| [g, 2.0 * g]);
+/// assert_eq!(per_joint.k1, [15.0, 30.0]);
+/// assert_eq!(per_joint.map_joint_gains(|g| g[0]), CnftAstaParams::paper());
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct CnftAstaParams {
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        default,
+        deny_unknown_fields,
+        bound(deserialize = "G: serde::Deserialize<'de> + From<f64>")
+    )
+)]
+pub struct CnftAstaParams<G = f64> {
     /// `k1`, the gain of `s`, 1/s. Non-negative (positive in the paper).
-    pub k1: f64,
+    pub k1: G,
     /// `k2`, the gain of `∫ s dt`, 1/s². Non-negative (positive in the paper).
-    pub k2: f64,
+    pub k2: G,
     /// `ω1` of eq. (9). Positive.
     pub omega1: f64,
     /// `Φ1` of eq. (9). Positive.
@@ -60,13 +81,41 @@ pub struct CnftAstaParams {
     /// `κ`, with `β̇ = 2κ α̇`. Positive.
     pub kappa: f64,
     /// `α(0)`. Non-negative.
-    pub alpha0: f64,
+    pub alpha0: G,
     /// `β(0)`. Non-negative.
-    pub beta0: f64,
+    pub beta0: G,
     /// Per-joint or scalar gains (NOTES 11).
     pub adaptation: Adaptation,
     /// `β` outside or inside the integral (NOTES 12).
     pub beta_placement: BetaPlacement,
+}
+
+impl<G> CnftAstaParams<G> {
+    /// The same parameters with `f` applied to each per-joint gain (`k1`, `k2`, `α0`, `β0`).
+    #[must_use]
+    pub fn map_joint_gains<H>(self, mut f: impl FnMut(G) -> H) -> CnftAstaParams<H> {
+        CnftAstaParams {
+            k1: f(self.k1),
+            k2: f(self.k2),
+            omega1: self.omega1,
+            phi1: self.phi1,
+            alpha_m: self.alpha_m,
+            r0: self.r0,
+            rho0: self.rho0,
+            kappa: self.kappa,
+            alpha0: f(self.alpha0),
+            beta0: f(self.beta0),
+            adaptation: self.adaptation,
+            beta_placement: self.beta_placement,
+        }
+    }
+}
+
+impl<G: From<f64>> Default for CnftAstaParams<G> {
+    /// [`CnftAstaParams::paper`], each per-joint gain made a `G`.
+    fn default() -> Self {
+        CnftAstaParams::paper().map_joint_gains(G::from)
+    }
 }
 
 impl CnftAstaParams {

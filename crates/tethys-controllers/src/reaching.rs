@@ -67,16 +67,49 @@ pub trait ReachingLaw<const N: usize> {
 ///
 /// Table 1 names them differently per controller (`k'0, k''0, k0`, …); all three baselines use
 /// the same values (NOTES 10), [`ReachingParams::paper`].
+///
+/// Each gain has the type `G`: `f64` for the law, or what a caller keeps per joint (the scenario
+/// files' "a number, or one per joint"; [`PerJointLaw`](crate::PerJointLaw) runs one law per
+/// joint); [`map`](Self::map) converts, and [`Default`] is [`paper`](Self::paper) for any
+/// `G: From<f64>`. With the `serde` feature a missing field reads as Table 1's and an unknown one
+/// is an error.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct ReachingParams {
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        default,
+        deny_unknown_fields,
+        bound(deserialize = "G: serde::Deserialize<'de> + From<f64>")
+    )
+)]
+pub struct ReachingParams<G = f64> {
     /// The proportional gain `k`, 1/s. Non-negative.
-    pub k: f64,
+    pub k: G,
     /// `γ`, the assumed bound of the lumped disturbance, rad/s². Non-negative.
-    pub gamma: f64,
+    pub gamma: G,
     /// `η`, the reaching margin, rad/s². Positive: it is what makes `s` reach zero in finite time
     /// when `γ` bounds the disturbance.
-    pub eta: f64,
+    pub eta: G,
+}
+
+impl<G> ReachingParams<G> {
+    /// The same gains with `f` applied to each.
+    #[must_use]
+    pub fn map<H>(self, mut f: impl FnMut(G) -> H) -> ReachingParams<H> {
+        ReachingParams {
+            k: f(self.k),
+            gamma: f(self.gamma),
+            eta: f(self.eta),
+        }
+    }
+}
+
+impl<G: From<f64>> Default for ReachingParams<G> {
+    /// [`ReachingParams::paper`], each gain made a `G`.
+    fn default() -> Self {
+        ReachingParams::paper().map(G::from)
+    }
 }
 
 impl ReachingParams {

@@ -12,8 +12,8 @@ use crate::schema::{
 };
 use std::collections::HashMap;
 use tethys_controllers::{
-    AdaptiveSuperTwisting, AstaJointGains, CnftAstaParams, ExponentialReaching, NamedStates,
-    PerJointLaw, ReachingLaw, ReachingParams,
+    AdaptiveSuperTwisting, AstaJointGains, ExponentialReaching, NamedStates, PerJointLaw,
+    ReachingLaw,
 };
 use tethys_core::{JointState, Reference, TrackingError, Vector};
 use tethys_observers::{DisturbanceOutput, HostdoGains};
@@ -402,25 +402,6 @@ fn exponent(spec: ExponentSpec) -> Result<Exponent, tethys_surfaces::Error> {
     }
 }
 
-/// CNFT-ASTA's shared parameters, with joint 1's value of each per-joint gain (the law takes the
-/// per-joint values from [`asta_joint_gains`]).
-fn cnft_params(p: &CnftAstaSpec) -> CnftAstaParams {
-    CnftAstaParams {
-        k1: p.k1.get(0),
-        k2: p.k2.get(0),
-        omega1: p.omega1,
-        phi1: p.phi1,
-        alpha_m: p.alpha_m,
-        r0: p.r0,
-        rho0: p.rho0,
-        kappa: p.kappa,
-        alpha0: p.alpha0.get(0),
-        beta0: p.beta0.get(0),
-        adaptation: p.adaptation,
-        beta_placement: p.beta_placement,
-    }
-}
-
 /// CNFT-ASTA's per-joint gains `k1`, `k2`, `α0`, `β0` for `N` joints.
 fn asta_joint_gains<const N: usize>(
     path: &KeyPath,
@@ -534,12 +515,7 @@ fn exponential_law<const N: usize>(
         vector::<N>(&path.key(name), *v)?;
     }
     let at = |i: usize| {
-        ExponentialReaching::new(ReachingParams {
-            k: r.k.get(i),
-            gamma: r.gamma.get(i),
-            eta: r.eta.get(i),
-        })
-        .map_err(|e| controller_error(path, &e))
+        ExponentialReaching::new(r.map(|v| v.get(i))).map_err(|e| controller_error(path, &e))
     };
     if given.iter().all(|(_, v)| v.is_broadcast()) {
         return at(0).map(LawChoice::Exponential);
@@ -596,18 +572,20 @@ pub(crate) fn controller<const N: usize>(
                 ("alpha0", params.alpha0),
                 ("beta0", params.beta0),
             ];
-            let law = AdaptiveSuperTwisting::with_joint_gains(cnft_params(params), gains).map_err(
-                |err| {
-                    let e = controller_error(&path, &err);
-                    // Name the joint whose gain failed, where the gain was given per joint.
-                    match (&err, first_bad_joint(&gains)) {
-                        (tethys_controllers::Error::InvalidParameter { .. }, Some(i)) => {
-                            at_joint(e, i, &given)
-                        }
-                        _ => e,
+            let law = AdaptiveSuperTwisting::with_joint_gains(
+                params.map_joint_gains(|v| v.get(0)),
+                gains,
+            )
+            .map_err(|err| {
+                let e = controller_error(&path, &err);
+                // Name the joint whose gain failed, where the gain was given per joint.
+                match (&err, first_bad_joint(&gains)) {
+                    (tethys_controllers::Error::InvalidParameter { .. }, Some(i)) => {
+                        at_joint(e, i, &given)
                     }
-                },
-            )?;
+                    _ => e,
+                }
+            })?;
             (built, LawChoice::Asta(law))
         }
     };

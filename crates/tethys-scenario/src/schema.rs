@@ -6,8 +6,7 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use tethys_controllers::{
-    Adaptation, AdaptiveSuperTwisting, BetaPlacement, CnftAstaParams, ExponentialReaching,
-    ReachingLaw, ReachingParams,
+    AdaptiveSuperTwisting, CnftAstaParams, ExponentialReaching, ReachingLaw, ReachingParams,
 };
 use tethys_observers::{DisturbanceOutput, HostdoGains};
 use tethys_plant::TwoLinkParams;
@@ -328,6 +327,13 @@ impl Default for JointValues {
     /// Zero on every joint.
     fn default() -> Self {
         Self::all(0.0)
+    }
+}
+
+impl From<f64> for JointValues {
+    /// The value on every joint, [`JointValues::all`].
+    fn from(v: f64) -> Self {
+        Self::all(v)
     }
 }
 
@@ -755,29 +761,10 @@ impl ControlLaw {
     }
 }
 
-/// The exponential reaching law `k s + (γ + η) sgn(s)` of the baselines (NOTES 10).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct ReachingSpec {
-    /// The proportional gain k (k0, k'0, k''0 of Table 1).
-    pub k: JointValues,
-    /// The disturbance bound γ.
-    pub gamma: JointValues,
-    /// The small margin η.
-    pub eta: JointValues,
-}
-
-impl Default for ReachingSpec {
-    /// Table 1: [`ReachingParams::paper`], k = 20, γ = 2, η = 0.1, on every joint.
-    fn default() -> Self {
-        let p = ReachingParams::paper();
-        Self {
-            k: JointValues::all(p.k),
-            gamma: JointValues::all(p.gamma),
-            eta: JointValues::all(p.eta),
-        }
-    }
-}
+/// The exponential reaching law `k s + (γ + η) sgn(s)` of the baselines (NOTES 10): the gains
+/// k (k0, k'0, k''0 of Table 1), γ and η, each a number or one per joint; Table 1 by default
+/// ([`ReachingParams::paper`] on every joint).
+pub type ReachingSpec = ReachingParams<JointValues>;
 
 /// The linear surface `s = ė + σ0 e` of Controller 1.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -877,53 +864,7 @@ impl Default for NftsmSurfaceSpec {
     }
 }
 
-/// Parameters of the CNFT-ASTA law (8) and the adaptive law (9); Table 1 by default.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct CnftAstaSpec {
-    /// k1 (15).
-    pub k1: JointValues,
-    /// k2 (0.1).
-    pub k2: JointValues,
-    /// ω1 (5).
-    pub omega1: f64,
-    /// Φ1 (2).
-    pub phi1: f64,
-    /// α_m (0.5).
-    pub alpha_m: f64,
-    /// r0 (0.5).
-    pub r0: f64,
-    /// ρ0 (0.05).
-    pub rho0: f64,
-    /// κ (0.5): β̇ = 2κ α̇.
-    pub kappa: f64,
-    /// α(0) (0).
-    pub alpha0: JointValues,
-    /// β(0) (0).
-    pub beta0: JointValues,
-    /// Per-joint or scalar adaptation.
-    pub adaptation: Adaptation,
-    /// Where β multiplies the integral.
-    pub beta_placement: BetaPlacement,
-}
-
-impl Default for CnftAstaSpec {
-    /// Table 1: [`CnftAstaParams::paper`], its per-joint gains on every joint.
-    fn default() -> Self {
-        let p = CnftAstaParams::paper();
-        Self {
-            k1: JointValues::all(p.k1),
-            k2: JointValues::all(p.k2),
-            omega1: p.omega1,
-            phi1: p.phi1,
-            alpha_m: p.alpha_m,
-            r0: p.r0,
-            rho0: p.rho0,
-            kappa: p.kappa,
-            alpha0: JointValues::all(p.alpha0),
-            beta0: JointValues::all(p.beta0),
-            adaptation: p.adaptation,
-            beta_placement: p.beta_placement,
-        }
-    }
-}
+/// Parameters of the CNFT-ASTA law (8) and the adaptive law (9), `k1`, `k2`, `α0` and `β0` each
+/// a number or one per joint; Table 1 by default ([`CnftAstaParams::paper`], its per-joint gains
+/// on every joint).
+pub type CnftAstaSpec = CnftAstaParams<JointValues>;

@@ -456,4 +456,32 @@ fn parameters_read_and_write_with_serde() {
     assert_eq!(reaching, ReachingParams::paper());
     assert!(serde_json::from_str::<Adaptation>(r#""per-joint""#).is_ok());
     assert!(serde_json::from_str::<Adaptation>(r#""per_joint""#).is_err());
+    // A missing field is Table 1's, for f64 and for per-joint gains alike; an unknown one fails.
+    let partial: CnftAstaParams = serde_json::from_str(r#"{"k1": 3.0}"#).unwrap();
+    assert_eq!(
+        partial,
+        CnftAstaParams {
+            k1: 3.0,
+            ..CnftAstaParams::paper()
+        }
+    );
+    /// Gains per joint, as a caller might keep them: a missing one is Table 1's on one joint.
+    #[derive(Debug, PartialEq, serde::Deserialize)]
+    struct PerJoint(Vec<f64>);
+    impl From<f64> for PerJoint {
+        fn from(g: f64) -> Self {
+            Self(vec![g])
+        }
+    }
+    let per_joint: CnftAstaParams<PerJoint> =
+        serde_json::from_str(r#"{"alpha0": [0.1, 0.2]}"#).unwrap();
+    assert_eq!(per_joint.alpha0, PerJoint(vec![0.1, 0.2]));
+    assert_eq!(per_joint.k1, PerJoint(vec![15.0]));
+    assert_eq!(per_joint.omega1, CnftAstaParams::paper().omega1);
+    let e = serde_json::from_str::<CnftAstaParams>(r#"{"k3": 1.0}"#).unwrap_err();
+    assert!(e.to_string().contains("unknown field `k3`"), "{e}");
+    let reaching: ReachingParams<PerJoint> = serde_json::from_str(r#"{"eta": [0.5]}"#).unwrap();
+    assert_eq!(reaching.eta, PerJoint(vec![0.5]));
+    assert_eq!(reaching.k, PerJoint(vec![ReachingParams::paper().k]));
+    assert!(serde_json::from_str::<ReachingParams>(r#"{"kk": 1.0}"#).is_err());
 }
