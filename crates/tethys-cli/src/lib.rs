@@ -54,18 +54,6 @@
 pub mod fuzzing {
     use std::path::Path;
 
-    /// A sweep file's text: parsed, and the scenario of every run (at most the first 64)
-    /// built and validated, as `tethys check` does. Relative paths resolve against a folder
-    /// that does not exist.
-    pub fn sweep_file(text: &str) {
-        let file = Path::new("/nonexistent-tethys-fuzz/sweep.toml");
-        if let Ok(spec) = crate::sweep::spec::parse(text, file, &[], None) {
-            for r in 0..spec.runs().min(64) {
-                let _ = spec.scenario(r, &spec.values(r));
-            }
-        }
-    }
-
     /// `--set KEY=VALUE` texts, one per line, parsed and applied in order to the paper's
     /// scenario; then the scenario is written and read back, which must give it again.
     ///
