@@ -356,10 +356,14 @@ fn find_key<'a, 'i>(table: &'a DeTable<'i>, key: &str, at_key: bool) -> Option<E
         .iter()
         .find(|(k, _)| k.get_ref() == key)
         .map(|(k, v)| {
-            // Point at the value for scalars, at the key for tables (their span may be the header).
+            // Point at the value for scalars and arrays of values, at the key for tables and
+            // arrays of tables (their span may be a header).
             let span = match v.get_ref() {
                 _ if at_key => k.span(),
-                DeValue::Table(_) | DeValue::Array(_) => k.span(),
+                DeValue::Table(_) => k.span(),
+                DeValue::Array(a) if a.iter().any(|i| matches!(i.get_ref(), DeValue::Table(_))) => {
+                    k.span()
+                }
                 _ => v.span(),
             };
             (span, v)

@@ -16,7 +16,7 @@
 //! overrides), which leaves out a field that is `None`: no field needs `skip_serializing_if`.
 
 use crate::error::ScenarioError;
-use crate::path::KeyPath;
+use crate::path::{KeyPath, Segment};
 use crate::schema::MAX_JOINTS;
 use crate::schema::{
     CnftAstaSpec, ControlLaw, ControllerKind, ControllerSpec, ExponentSpec, HostdoSpec,
@@ -1167,16 +1167,30 @@ impl Serialize for ExponentSpec {
 
 /// Reads a `T` from `value`, the value at `path`, with serde's error at the key it names.
 fn read<T: DeserializeOwned>(value: toml::Value, path: &KeyPath) -> Result<T, ScenarioError> {
-    T::deserialize(value).map_err(|e| {
+    T::deserialize(value.clone()).map_err(|e| {
         // The value deserializer names the key below `path` in a last line "in `a.b`".
         let text = e.to_string();
         let below = text
             .lines()
             .find_map(|l| l.strip_prefix("in `")?.strip_suffix('`'))
-            .and_then(|p| KeyPath::parse(p).ok());
+            .and_then(|p| KeyPath::parse(p).ok())
+            .unwrap_or_default();
+        // A wrong type in an array of numbers: name its first entry that is not a number.
+        let mut at_value = Some(&value);
+        for segment in &below.0 {
+            at_value = match (segment, at_value) {
+                (Segment::Key(k), Some(toml::Value::Table(t))) => t.get(k),
+                (Segment::Index(i), Some(toml::Value::Array(a))) => a.get(*i),
+                _ => None,
+            };
+        }
         let mut at = path.clone();
-        if let Some(below) = below {
-            at.0.extend(below.0);
+        at.0.extend(below.0);
+        if e.message().starts_with("invalid type")
+            && let Some(toml::Value::Array(a)) = at_value
+            && let Some(i) = a.iter().position(|v| !(v.is_float() || v.is_integer()))
+        {
+            at = at.index(i);
         }
         crate::parse::classify(at, e.message(), None)
     })

@@ -114,7 +114,7 @@ fn wrong_length_of_a_joint_array() {
     assert_eq!(e.path(), Some("initial.q0"));
     assert_eq!(
         e.to_string(),
-        "line 18, column 1: `initial.q0`: got 3 values, but the arm has N = 2 joints (give one \
+        "line 18, column 6: `initial.q0`: got 3 values, but the arm has N = 2 joints (give one \
          number for every joint, or 2)"
     );
     // More than seven values can fit no arm: a type error at the value.
@@ -192,6 +192,10 @@ fn tables_of_a_kind_report_the_key_and_its_position() {
     assert_eq!(e.path(), Some("controllers[0].k"));
     assert_eq!(e.position(), Some((11, 5)), "{e}");
     assert!(e.to_string().contains("expected a number"), "{e}");
+    // A wrong type inside an array names the entry.
+    let e = parse_err(&BASE.replace("kind = \"smc\"", "kind = \"smc\"\nk = [1.0, \"a\"]"));
+    assert_eq!(e.path(), Some("controllers[0].k[1]"), "{e}");
+    assert_eq!(e.position(), Some((11, 11)), "{e}");
     // A typo of a key every controller has.
     let e = parse_err(&BASE.replace("kind = \"smc\"", "kind = \"smc\"\ncompnsate = true"));
     assert_eq!(e.position(), Some((11, 1)), "{e}");
@@ -203,7 +207,7 @@ fn tables_of_a_kind_report_the_key_and_its_position() {
     // A per-joint value of the wrong length inside a surface, and the surface's own keys.
     let e = parse_err(&BASE.replace("lp = 1.2857", "lp = 1.2857\nsigma1 = []"));
     assert_eq!(e.path(), Some("controllers[1].surface.sigma1"), "{e}");
-    assert_eq!(e.position(), Some((16, 1)), "{e}"); // an array: at its key
+    assert_eq!(e.position(), Some((16, 10)), "{e}");
     let e = parse_err(&BASE.replace("lp = 1.2857", "lp = 1.2857\nsigma0 = 1.0"));
     assert_eq!(
         e.to_string(),
