@@ -23,7 +23,7 @@ pub enum ScenarioError {
         message: String,
     },
     /// A key that the schema does not know, for example a misspelling.
-    #[error("{}unknown key `{path}`{}{}", at(*.line, *.column), note(.reason.as_deref()), hint(.suggestion.as_deref(), .expected))]
+    #[error("{}unknown key `{path}`{}{}", at(*.line, *.column), note(.reason.as_deref()), hint(.suggestion.as_deref(), if .reason.is_some() { &[] } else { .expected.as_slice() }))]
     UnknownKey {
         /// Full path of the unknown key.
         path: String,

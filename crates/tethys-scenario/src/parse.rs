@@ -45,10 +45,14 @@ impl Scenario {
         let locate = |err: ScenarioError| {
             let pos = err
                 .path()
-                .and_then(|p| KeyPath::parse(p).ok())
+                .and_then(|p| {
+                    KeyPath::parse(p)
+                        .or_else(|_| KeyPath::parse_any_keys(p))
+                        .ok()
+                })
                 .and_then(|p| {
                     let at_key = matches!(err, ScenarioError::UnknownKey { .. });
-                    locate(tree.get_ref(), &p, at_key)
+                    locate(text, tree.get_ref(), &p, at_key)
                 })
                 .map(|span| line_and_column(text, span.start));
             err.with_position(pos)
@@ -332,13 +336,13 @@ fn value_contains(value: &DeValue<'_>, offset: usize) -> bool {
 
 /// The span of the value at `path` (of its key with `at_key`), or of the deepest part of it that
 /// exists in the file.
-fn locate(tree: &DeTable<'_>, path: &KeyPath, at_key: bool) -> Option<Range<usize>> {
+fn locate(text: &str, tree: &DeTable<'_>, path: &KeyPath, at_key: bool) -> Option<Range<usize>> {
     let mut best: Option<Range<usize>> = None;
     let mut current: Option<&DeValue<'_>> = None;
     for segment in &path.0 {
         let next = match (segment, current) {
-            (Segment::Key(key), None) => find_key(tree, key, at_key),
-            (Segment::Key(key), Some(DeValue::Table(t))) => find_key(t, key, at_key),
+            (Segment::Key(key), None) => find_key(text, tree, key, at_key),
+            (Segment::Key(key), Some(DeValue::Table(t))) => find_key(text, t, key, at_key),
             (Segment::Index(i), Some(DeValue::Array(a))) => a.get(*i).map(|v| (v.span(), v)),
             _ => None,
         };
@@ -351,20 +355,29 @@ fn locate(tree: &DeTable<'_>, path: &KeyPath, at_key: bool) -> Option<Range<usiz
 
 type Entry<'a, 'i> = (Range<usize>, &'a toml::Spanned<DeValue<'i>>);
 
-fn find_key<'a, 'i>(table: &'a DeTable<'i>, key: &str, at_key: bool) -> Option<Entry<'a, 'i>> {
+fn find_key<'a, 'i>(
+    text: &str,
+    table: &'a DeTable<'i>,
+    key: &str,
+    at_key: bool,
+) -> Option<Entry<'a, 'i>> {
     table
         .iter()
         .find(|(k, _)| k.get_ref() == key)
         .map(|(k, v)| {
-            // Point at the value for scalars and arrays of values, at the key for tables and
-            // arrays of tables (their span may be a header).
-            let span = match v.get_ref() {
-                _ if at_key => k.span(),
-                DeValue::Table(_) => k.span(),
-                DeValue::Array(a) if a.iter().any(|i| matches!(i.get_ref(), DeValue::Table(_))) => {
-                    k.span()
-                }
-                _ => v.span(),
+            // Point at the value where it is written after its key (`k = …`, inline tables and
+            // arrays included), at the key for a table or an array of tables written under
+            // headers (`[plant]`, `[[controllers]]`), whose span may be the header.
+            let written = text.get(v.span()).unwrap_or_default();
+            let under_headers = match v.get_ref() {
+                DeValue::Table(_) => !written.starts_with('{'),
+                DeValue::Array(_) => written.starts_with("[["),
+                _ => false,
+            };
+            let span = if at_key || under_headers {
+                k.span()
+            } else {
+                v.span()
             };
             (span, v)
         })

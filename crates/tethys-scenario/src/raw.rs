@@ -1072,6 +1072,8 @@ struct ControllerOut<'a> {
     kind: ControllerKind,
     name: &'a str,
     compensate: bool,
+    // Left out when `None`, as the TOML serializer does, so that JSON reads back too.
+    #[serde(skip_serializing_if = "Option::is_none")]
     torque_limit: Option<RawTorque>,
     #[serde(flatten)]
     law: LawOut<'a>,
@@ -1088,6 +1090,7 @@ enum LawOut<'a> {
 /// A surface as the file writes it; its `kind` only where the controller's kind does not say it.
 #[derive(Serialize)]
 struct SurfaceOut<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
     kind: Option<SurfaceKind>,
     #[serde(flatten)]
     params: SurfaceParamsOut<'a>,
@@ -1187,6 +1190,8 @@ fn read<T: DeserializeOwned>(value: toml::Value, path: &KeyPath) -> Result<T, Sc
         let mut at = path.clone();
         at.0.extend(below.0);
         if e.message().starts_with("invalid type")
+            && !e.message().starts_with("invalid type: sequence")
+            && e.message().ends_with("expected f64")
             && let Some(toml::Value::Array(a)) = at_value
             && let Some(i) = a.iter().position(|v| !(v.is_float() || v.is_integer()))
         {
@@ -1205,6 +1210,16 @@ fn take<T: DeserializeOwned>(
     table
         .remove(key)
         .map(|v| read(v, &path.key(key)))
+        .transpose()
+}
+
+/// Takes the `kind` out of the table at `path`: a string, and one of `T`'s names.
+fn take_kind<T: DeserializeOwned>(
+    table: &mut toml::Table,
+    path: &KeyPath,
+) -> Result<Option<T>, ScenarioError> {
+    let name: Option<String> = take(table, "kind", path)?;
+    name.map(|n| read(toml::Value::String(n), &path.key("kind")))
         .transpose()
 }
 
@@ -1234,7 +1249,8 @@ fn kind_params<T: DeserializeOwned>(
                 format!("{what} `{kind}` has: {}", expected.join(", "))
             };
             expected.extend(common.iter().map(|k| (*k).to_owned()));
-            let key = key_path.rsplit('.').next().unwrap_or_default();
+            let table = format!("{}.", path.render());
+            let key = key_path.strip_prefix(&table).unwrap_or(&key_path);
             let suggestion =
                 suggest(key, expected.iter().map(String::as_str)).map(|s| path.key(s).render());
             ScenarioError::UnknownKey {
@@ -1257,7 +1273,7 @@ struct NoParameters {}
 
 /// `[observer]`: `kind` (HOSTDO by default) and the HOSTDO's gains.
 fn observer(mut table: toml::Table, path: &KeyPath) -> Result<ObserverSpec, ScenarioError> {
-    let kind = take(&mut table, "kind", path)?.unwrap_or(ObserverKind::Hostdo);
+    let kind = take_kind(&mut table, path)?.unwrap_or(ObserverKind::Hostdo);
     let common = ["kind"];
     Ok(match kind {
         ObserverKind::None => {
@@ -1279,12 +1295,17 @@ const CONTROLLER_KEYS: [&str; 5] = ["kind", "name", "compensate", "torque_limit"
 
 /// One `[[controllers]]` entry.
 fn controller(mut table: toml::Table, path: &KeyPath) -> Result<ControllerSpec, ScenarioError> {
-    let kind: ControllerKind = take(&mut table, "kind", path)?.ok_or_else(|| {
-        ScenarioError::missing(
-            path.key("kind").render(),
-            "the controller family: smc, nsm, nftsm or cnft-asta",
-        )
-    })?;
+    let Some(kind) = take_kind::<ControllerKind>(&mut table, path)? else {
+        // Without a kind, a key that no kind has is the likelier mistake (`knd`, say).
+        return Err(
+            unknown_to_every_controller(&table, path).unwrap_or_else(|| {
+                ScenarioError::missing(
+                    path.key("kind").render(),
+                    "the controller family: smc, nsm, nftsm or cnft-asta",
+                )
+            }),
+        );
+    };
     let name: Option<String> = take(&mut table, "name", path)?;
     let compensate: Option<bool> = take(&mut table, "compensate", path)?;
     let torque_limit: Option<RawTorque> = take(&mut table, "torque_limit", path)?;
@@ -1362,6 +1383,43 @@ fn controller(mut table: toml::Table, path: &KeyPath) -> Result<ControllerSpec, 
     })
 }
 
+/// The first key of the controller table at `path` that no kind of controller has, as an
+/// unknown key with the keys of every kind.
+fn unknown_to_every_controller(table: &toml::Table, path: &KeyPath) -> Option<ScenarioError> {
+    // The keys of every kind when `key` is none of them: the lists their parameters refuse it with.
+    let unknown = |key: &str| {
+        let probe = || {
+            let one = toml::Table::from_iter([(key.to_owned(), toml::Value::Boolean(true))]);
+            toml::Value::Table(one)
+        };
+        let mut expected: Vec<String> = CONTROLLER_KEYS.iter().map(|k| (*k).to_owned()).collect();
+        for e in [
+            read::<ReachingSpec>(probe(), path).err(),
+            read::<CnftAstaSpec>(probe(), path).err(),
+        ] {
+            let Some(ScenarioError::UnknownKey { expected: keys, .. }) = e else {
+                return None;
+            };
+            expected.extend(keys);
+        }
+        Some(expected)
+    };
+    let (key, expected) = table
+        .keys()
+        .filter(|k| !CONTROLLER_KEYS.contains(&k.as_str()))
+        .find_map(|k| Some((k, unknown(k)?)))?;
+    let suggestion =
+        suggest(key, expected.iter().map(String::as_str)).map(|s| path.key(s).render());
+    Some(ScenarioError::UnknownKey {
+        path: path.key(key).render(),
+        reason: None,
+        line: None,
+        column: None,
+        suggestion,
+        expected,
+    })
+}
+
 /// Takes the `kind` out of the surface table at `path` of a controller of kind `controller`,
 /// whose own surface kind is `own` (none for CNFT-ASTA, which takes any, NFTSM by default).
 fn surface_kind(
@@ -1370,7 +1428,7 @@ fn surface_kind(
     controller: ControllerKind,
     own: Option<SurfaceKind>,
 ) -> Result<SurfaceKind, ScenarioError> {
-    let given: Option<SurfaceKind> = take(table, "kind", path)?;
+    let given: Option<SurfaceKind> = take_kind(table, path)?;
     if let (Some(own), Some(given)) = (own, given)
         && own != given
     {

@@ -196,6 +196,29 @@ fn tables_of_a_kind_report_the_key_and_its_position() {
     let e = parse_err(&BASE.replace("kind = \"smc\"", "kind = \"smc\"\nk = [1.0, \"a\"]"));
     assert_eq!(e.path(), Some("controllers[0].k[1]"), "{e}");
     assert_eq!(e.position(), Some((11, 11)), "{e}");
+    // Without a kind, a key no kind has comes first (a typo of `kind`, say), with every key.
+    let e = parse_err(&BASE.replace("kind = \"smc\"", "knd = \"smc\""));
+    assert_eq!(
+        e.to_string(),
+        "line 10, column 1: unknown key `controllers[0].knd`, did you mean `controllers[0].kind`?"
+    );
+    // The kind's keys are said once, the kind's name must be a string, an inline table is
+    // pointed at where it is written, and a quoted key keeps its position.
+    let e = parse_err(&BASE.replace("kind = \"smc\"", "kind = \"smc\"\nomega1 = 4.0"));
+    assert_eq!(
+        e.to_string(),
+        "line 11, column 1: unknown key `controllers[0].omega1` (a controller of kind `smc` has: \
+         k, gamma, eta)"
+    );
+    let e = parse_err(&BASE.replace("kind = \"smc\"", "kind = 5"));
+    assert_eq!(
+        e.to_string(),
+        "line 10, column 8: `controllers[0].kind`: invalid type: integer `5`, expected a string"
+    );
+    let e = parse_err(&BASE.replace("kind = \"smc\"", "kind = \"smc\"\nk = { a = 1 }"));
+    assert_eq!(e.position(), Some((11, 5)), "{e}");
+    let e = parse_err(&BASE.replace("kind = \"smc\"", "kind = \"smc\"\n\"a b\" = 1"));
+    assert_eq!(e.position(), Some((11, 1)), "{e}");
     // A typo of a key every controller has.
     let e = parse_err(&BASE.replace("kind = \"smc\"", "kind = \"smc\"\ncompnsate = true"));
     assert_eq!(e.position(), Some((11, 1)), "{e}");

@@ -13,6 +13,36 @@ fn every_example_round_trips_through_toml() {
     }
 }
 
+/// The `Serialize` form (the file form, embedded in other documents such as `tethys run`'s
+/// `metrics.json`) reads back through `Deserialize` from JSON too, with a controller of every
+/// kind and CNFT-ASTA on every surface, and has a key only where the controller's kind has it.
+#[test]
+fn every_example_round_trips_through_json() {
+    let surfaces = "[[controllers]]\nkind = \"cnft-asta\"\nname = \"on-linear\"\ncompensate = false\n[controllers.surface]\n\
+                    kind = \"linear\"\n[[controllers]]\nkind = \"cnft-asta\"\nname = \"on-nsm\"\ncompensate = false\n\
+                    [controllers.surface]\nkind = \"nsm\"\nlp = 1.4\n[observer]\nkind = \"none\"\n";
+    let extra = format!(
+        "[timing]\nt_end = 1.0\nts = 0.01\n[reference]\nkind = \"paper\"\n[[controllers]]\n\
+         kind = \"nsm\"\n{surfaces}"
+    );
+    for (name, text) in examples::ALL
+        .into_iter()
+        .chain([("surfaces", extra.as_str())])
+    {
+        let s = Scenario::from_toml_str(text).unwrap();
+        let json = serde_json::to_string(&s).unwrap();
+        let back: Scenario =
+            serde_json::from_str(&json).unwrap_or_else(|e| panic!("{name}: {e}\n{json}"));
+        assert_eq!(back, s, "{name}");
+        let value: serde_json::Value = serde_json::from_str(&json).unwrap();
+        for c in value["controllers"].as_array().unwrap() {
+            let cnft = c["kind"] == "cnft-asta";
+            assert_eq!(c.get("k1").is_some(), cnft, "{name}: {c}");
+            assert_eq!(c.get("k").is_some(), !cnft, "{name}: {c}");
+        }
+    }
+}
+
 #[test]
 fn paper_document_spells_out_table_1() {
     let text = Scenario::paper().to_toml_string();
