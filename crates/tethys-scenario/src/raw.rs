@@ -20,10 +20,9 @@ use crate::path::{KeyPath, Segment};
 use crate::schema::MAX_JOINTS;
 use crate::schema::{
     CnftAstaSpec, ControlLaw, ControllerKind, ControllerSpec, ExponentSpec, HostdoSpec,
-    InitialSpec, JointValues, LimitsSpec, LinearSurfaceSpec, MetricsSpec, NftsmSurfaceSpec,
-    NoisySensorSpec, NominalSpec, NsmSurfaceSpec, ObserverSpec, PlantModel, PlantSpec,
-    ReachingSpec, Scenario, SensorSpec, Signal, SineTermSpec, SurfaceSpec, TimingSpec,
-    TorqueLimitSpec, UrdfSpec,
+    InitialSpec, JointValues, LimitsSpec, MetricsSpec, NftsmSurfaceSpec, NoisySensorSpec,
+    NominalSpec, NsmSurfaceSpec, ObserverSpec, PlantModel, PlantSpec, ReachingSpec, Scenario,
+    SensorSpec, Signal, SineTermSpec, SurfaceSpec, TimingSpec, TorqueLimitSpec, UrdfSpec,
 };
 use crate::text::suggest;
 use serde::de::DeserializeOwned;
@@ -1077,7 +1076,7 @@ struct ControllerOut<'a> {
     torque_limit: Option<RawTorque>,
     #[serde(flatten)]
     law: LawOut<'a>,
-    surface: SurfaceOut<'a>,
+    surface: SurfaceOut,
 }
 
 #[derive(Serialize)]
@@ -1089,53 +1088,38 @@ enum LawOut<'a> {
 
 /// A surface as the file writes it; its `kind` only where the controller's kind does not say it.
 #[derive(Serialize)]
-struct SurfaceOut<'a> {
+struct SurfaceOut {
     #[serde(skip_serializing_if = "Option::is_none")]
     kind: Option<SurfaceKind>,
     #[serde(flatten)]
-    params: SurfaceParamsOut<'a>,
-    #[serde(flatten)]
-    exponent: Option<ExponentSpec>,
-}
-
-#[derive(Serialize)]
-#[serde(untagged)]
-enum SurfaceParamsOut<'a> {
-    Linear(&'a LinearSurfaceSpec),
-    Nsm(&'a NsmSurfaceSpec),
-    Nftsm(&'a NftsmSurfaceSpec),
+    params: SurfaceSpec,
 }
 
 impl<'a> ControllerOut<'a> {
     fn of(c: &'a ControllerSpec) -> Self {
-        use SurfaceParamsOut as P;
         // The surface's kind where the controller's does not say it: CNFT-ASTA's other than NFTSM.
         let (law, kind, params) = match &c.law {
-            ControlLaw::Smc { reaching, surface } => {
-                (LawOut::Reaching(reaching), None, P::Linear(surface))
-            }
+            ControlLaw::Smc { reaching, surface } => (
+                LawOut::Reaching(reaching),
+                None,
+                SurfaceSpec::Linear(*surface),
+            ),
             ControlLaw::Nsm { reaching, surface } => {
-                (LawOut::Reaching(reaching), None, P::Nsm(surface))
+                (LawOut::Reaching(reaching), None, SurfaceSpec::Nsm(*surface))
             }
-            ControlLaw::Nftsm { reaching, surface } => {
-                (LawOut::Reaching(reaching), None, P::Nftsm(surface))
+            ControlLaw::Nftsm { reaching, surface } => (
+                LawOut::Reaching(reaching),
+                None,
+                SurfaceSpec::Nftsm(*surface),
+            ),
+            ControlLaw::CnftAsta { params, surface } => {
+                let kind = match surface {
+                    SurfaceSpec::Linear(_) => Some(SurfaceKind::Linear),
+                    SurfaceSpec::Nsm(_) => Some(SurfaceKind::Nsm),
+                    SurfaceSpec::Nftsm(_) => None,
+                };
+                (LawOut::CnftAsta(params), kind, *surface)
             }
-            ControlLaw::CnftAsta { params, surface } => match surface {
-                SurfaceSpec::Linear(l) => (
-                    LawOut::CnftAsta(params),
-                    Some(SurfaceKind::Linear),
-                    P::Linear(l),
-                ),
-                SurfaceSpec::Nsm(n) => {
-                    (LawOut::CnftAsta(params), Some(SurfaceKind::Nsm), P::Nsm(n))
-                }
-                SurfaceSpec::Nftsm(f) => (LawOut::CnftAsta(params), None, P::Nftsm(f)),
-            },
-        };
-        let exponent = match params {
-            P::Linear(_) => None,
-            P::Nsm(n) => Some(n.exponent),
-            P::Nftsm(f) => Some(f.exponent),
         };
         Self {
             kind: c.kind(),
@@ -1143,11 +1127,7 @@ impl<'a> ControllerOut<'a> {
             compensate: c.compensate,
             torque_limit: c.torque_limit.map(RawTorque),
             law,
-            surface: SurfaceOut {
-                kind,
-                params,
-                exponent,
-            },
+            surface: SurfaceOut { kind, params },
         }
     }
 }
@@ -1309,71 +1289,31 @@ fn controller(mut table: toml::Table, path: &KeyPath) -> Result<ControllerSpec, 
     let name: Option<String> = take(&mut table, "name", path)?;
     let compensate: Option<bool> = take(&mut table, "compensate", path)?;
     let torque_limit: Option<RawTorque> = take(&mut table, "torque_limit", path)?;
-    let mut surface_table: toml::Table = take(&mut table, "surface", path)?.unwrap_or_default();
+    let surface_table: toml::Table = take(&mut table, "surface", path)?.unwrap_or_default();
     let what = ("a controller of kind", kind.as_str());
-    let reaching = |t| kind_params::<ReachingSpec>(t, path, what, &[], &CONTROLLER_KEYS);
-    let at = path.key("surface");
-    let law = match kind {
-        ControllerKind::Smc => {
-            surface_kind(&mut surface_table, &at, kind, Some(SurfaceKind::Linear))?;
-            ControlLaw::Smc {
-                reaching: reaching(table)?,
-                surface: kind_params(
-                    surface_table,
-                    &at,
-                    ("the surface of", "smc"),
-                    &[],
-                    &["kind"],
-                )?,
-            }
-        }
-        ControllerKind::Nsm => {
-            surface_kind(&mut surface_table, &at, kind, Some(SurfaceKind::Nsm))?;
-            ControlLaw::Nsm {
-                reaching: reaching(table)?,
-                surface: terminal(surface_table, &at, "nsm", |s: &mut NsmSurfaceSpec, e| {
-                    s.exponent = e
-                })?,
-            }
-        }
-        ControllerKind::Nftsm => {
-            surface_kind(&mut surface_table, &at, kind, Some(SurfaceKind::Nftsm))?;
-            ControlLaw::Nftsm {
-                reaching: reaching(table)?,
-                surface: terminal(
-                    surface_table,
-                    &at,
-                    "nftsm",
-                    |s: &mut NftsmSurfaceSpec, e| s.exponent = e,
-                )?,
-            }
-        }
-        ControllerKind::CnftAsta => {
-            let surface_kind = surface_kind(&mut surface_table, &at, kind, None)?;
-            let params = kind_params(table, path, what, &[], &CONTROLLER_KEYS)?;
-            let surface = match surface_kind {
-                SurfaceKind::Linear => SurfaceSpec::Linear(kind_params(
-                    surface_table,
-                    &at,
-                    ("the surface of", "linear"),
-                    &[],
-                    &["kind"],
-                )?),
-                SurfaceKind::Nsm => SurfaceSpec::Nsm(terminal(
-                    surface_table,
-                    &at,
-                    "nsm",
-                    |s: &mut NsmSurfaceSpec, e| s.exponent = e,
-                )?),
-                SurfaceKind::Nftsm => SurfaceSpec::Nftsm(terminal(
-                    surface_table,
-                    &at,
-                    "cnft-asta",
-                    |s: &mut NftsmSurfaceSpec, e| s.exponent = e,
-                )?),
-            };
-            ControlLaw::CnftAsta { params, surface }
-        }
+    // The law's keys first, then the surface's.
+    let cnft = if kind == ControllerKind::CnftAsta {
+        Ok(kind_params::<CnftAstaSpec>(
+            table,
+            path,
+            what,
+            &[],
+            &CONTROLLER_KEYS,
+        )?)
+    } else {
+        Err(kind_params::<ReachingSpec>(
+            table,
+            path,
+            what,
+            &[],
+            &CONTROLLER_KEYS,
+        )?)
+    };
+    let law = match (cnft, surface(surface_table, &path.key("surface"), kind)?) {
+        (Ok(params), surface) => ControlLaw::CnftAsta { params, surface },
+        (Err(reaching), SurfaceSpec::Linear(surface)) => ControlLaw::Smc { reaching, surface },
+        (Err(reaching), SurfaceSpec::Nsm(surface)) => ControlLaw::Nsm { reaching, surface },
+        (Err(reaching), SurfaceSpec::Nftsm(surface)) => ControlLaw::Nftsm { reaching, surface },
     };
     Ok(ControllerSpec {
         name: name.unwrap_or_else(|| kind.as_str().to_owned()),
@@ -1420,15 +1360,20 @@ fn unknown_to_every_controller(table: &toml::Table, path: &KeyPath) -> Option<Sc
     })
 }
 
-/// Takes the `kind` out of the surface table at `path` of a controller of kind `controller`,
-/// whose own surface kind is `own` (none for CNFT-ASTA, which takes any, NFTSM by default).
-fn surface_kind(
-    table: &mut toml::Table,
+/// The `surface` table at `path` of a controller of kind `controller`: the baselines' own surface
+/// (linear, NSM, NFTSM), or any for CNFT-ASTA (NFTSM by default).
+fn surface(
+    mut table: toml::Table,
     path: &KeyPath,
     controller: ControllerKind,
-    own: Option<SurfaceKind>,
-) -> Result<SurfaceKind, ScenarioError> {
-    let given: Option<SurfaceKind> = take_kind(table, path)?;
+) -> Result<SurfaceSpec, ScenarioError> {
+    let given: Option<SurfaceKind> = take_kind(&mut table, path)?;
+    let own = match controller {
+        ControllerKind::Smc => Some(SurfaceKind::Linear),
+        ControllerKind::Nsm => Some(SurfaceKind::Nsm),
+        ControllerKind::Nftsm => Some(SurfaceKind::Nftsm),
+        ControllerKind::CnftAsta => None,
+    };
     if let (Some(own), Some(given)) = (own, given)
         && own != given
     {
@@ -1443,25 +1388,41 @@ fn surface_kind(
             ),
         ));
     }
-    Ok(own.or(given).unwrap_or(SurfaceKind::Nftsm))
+    let kind = own.or(given).unwrap_or(SurfaceKind::Nftsm);
+    let name = match (controller, kind) {
+        (ControllerKind::CnftAsta, SurfaceKind::Nftsm) => "cnft-asta",
+        (ControllerKind::CnftAsta, k) => k.as_str(),
+        (c, _) => c.as_str(),
+    };
+    let what = ("the surface of", name);
+    Ok(match kind {
+        SurfaceKind::Linear => SurfaceSpec::Linear(kind_params(table, path, what, &[], &["kind"])?),
+        SurfaceKind::Nsm => {
+            SurfaceSpec::Nsm(terminal(table, path, what, |s: &mut NsmSurfaceSpec, e| {
+                s.exponent = e;
+            })?)
+        }
+        SurfaceKind::Nftsm => SurfaceSpec::Nftsm(terminal(
+            table,
+            path,
+            what,
+            |s: &mut NftsmSurfaceSpec, e| {
+                s.exponent = e;
+            },
+        )?),
+    })
 }
 
-/// A terminal surface (NSM or NFTSM) of the controller named `name`: its parameters and its
-/// exponent, which `set` puts in place.
+/// A terminal surface (NSM or NFTSM) in the table at `path`: its parameters and its exponent,
+/// which `set` puts in place.
 fn terminal<T: DeserializeOwned>(
     mut table: toml::Table,
     path: &KeyPath,
-    name: &str,
+    what: (&str, &str),
     set: impl FnOnce(&mut T, ExponentSpec),
 ) -> Result<T, ScenarioError> {
     let exponent = exponent(&mut table, path)?;
-    let mut s: T = kind_params(
-        table,
-        path,
-        ("the surface of", name),
-        &["lp", "l", "p"],
-        &["kind"],
-    )?;
+    let mut s: T = kind_params(table, path, what, &["lp", "l", "p"], &["kind"])?;
     set(&mut s, exponent);
     Ok(s)
 }

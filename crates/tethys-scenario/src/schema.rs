@@ -731,7 +731,8 @@ pub enum ControlLaw {
 }
 
 /// A sliding surface of any kind (the adaptive super-twisting law pairs with each).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
 pub enum SurfaceSpec {
     /// `s = ė + σ0 e` (`surface.kind = "linear"`).
     Linear(LinearSurfaceSpec),
@@ -821,7 +822,8 @@ pub struct NsmSurfaceSpec {
     /// σ'0 (Table 1: 1).
     pub sigma: JointValues,
     /// l'/p' (default 9/7).
-    #[serde(skip)]
+    /// Written as `lp`, or `l` and `p`; read by the surface's table, which has both forms.
+    #[serde(flatten, skip_deserializing)]
     pub exponent: ExponentSpec,
 }
 
@@ -847,7 +849,8 @@ pub struct NftsmSurfaceSpec {
     /// φ > l/p (Table 1: 1.3).
     pub phi: JointValues,
     /// l/p (default 9/7).
-    #[serde(skip)]
+    /// Written as `lp`, or `l` and `p`; read by the surface's table, which has both forms.
+    #[serde(flatten, skip_deserializing)]
     pub exponent: ExponentSpec,
 }
 
