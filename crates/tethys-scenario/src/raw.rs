@@ -534,19 +534,25 @@ fn check_kind_keys(
     let Some(key) = present.iter().find(|k| !allowed.contains(k)) else {
         return Ok(());
     };
-    let reason = if allowed.is_empty() {
-        format!("{what} `{kind_name}` takes no parameters")
-    } else {
-        format!("{what} `{kind_name}` has: {}", allowed.join(", "))
-    };
     Err(ScenarioError::UnknownKey {
         path: path.key(key).render(),
-        reason: Some(reason),
+        reason: Some(kind_has(what, kind_name, allowed)),
         line: None,
         column: None,
         suggestion: suggest(key, allowed.iter().copied()).map(|s| path.key(s).render()),
         expected: Vec::new(),
     })
+}
+
+/// "a controller of kind `smc` has: k, gamma, eta", or "… takes no parameters": why a key is
+/// not one of the kind's.
+fn kind_has(what: &str, kind: &str, keys: &[impl AsRef<str>]) -> String {
+    if keys.is_empty() {
+        format!("{what} `{kind}` takes no parameters")
+    } else {
+        let keys: Vec<&str> = keys.iter().map(AsRef::as_ref).collect();
+        format!("{what} `{kind}` has: {}", keys.join(", "))
+    }
 }
 
 fn require<T>(value: Option<T>, path: &KeyPath, key: &str, why: &str) -> Result<T, ScenarioError> {
@@ -1223,11 +1229,7 @@ fn kind_params<T: DeserializeOwned>(
         } => {
             let mut expected: Vec<String> = expected;
             expected.extend(own.iter().map(|k| (*k).to_owned()));
-            let reason = if expected.is_empty() {
-                format!("{what} `{kind}` takes no parameters")
-            } else {
-                format!("{what} `{kind}` has: {}", expected.join(", "))
-            };
+            let reason = kind_has(what, kind, &expected);
             expected.extend(common.iter().map(|k| (*k).to_owned()));
             let table = format!("{}.", path.render());
             let key = key_path.strip_prefix(&table).unwrap_or(&key_path);
